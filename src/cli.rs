@@ -17,6 +17,9 @@ pub enum Command {
     Sweep(crate::cli_sweep::SweepArgs),
     Merge(crate::cli_sweep::MergeArgs),
     Figures(crate::cli_sweep::FiguresArgs),
+    Steer(crate::cli_steer::SteerArgs),
+    SteerMap(crate::cli_steer::MapArgs),
+    Sequence(crate::cli_steer::SequenceArgs),
 }
 
 #[derive(Debug, PartialEq)]
@@ -49,6 +52,7 @@ pub fn help() -> String {
     let _ = writeln!(s, "                 [--shard K/N] --out FILE [model options]");
     let _ = writeln!(s, "  quadturn merge --out FILE SHARD_FILE...");
     let _ = writeln!(s, "  quadturn figures --out DIR [--grid N]");
+    s.push_str(&crate::cli_steer::help_usage());
     let _ = writeln!(s, "  quadturn --help");
     let _ = writeln!(s);
     let _ = writeln!(s, "`run` walks straight at the given propulsion, ramps the turning asymmetry in, lets it settle");
@@ -63,6 +67,8 @@ pub fn help() -> String {
     let _ = writeln!(s, "--shard K/N runs every N-th cell from the K-th; `merge` puts shards back in the sweep's order, equal");
     let _ = writeln!(s, "to the unsharded file. `figures` regenerates Figs. 5-11 as SVG with their data as CSV (--grid:");
     let _ = writeln!(s, "cells per side of the heatmaps, default 40, range [4, 100]). Files are written whole or not at all.");
+    let _ = writeln!(s);
+    s.push_str(&crate::cli_steer::help_text());
     let section = |s: &mut String, title: &str, group: Group| {
         let _ = writeln!(s);
         let _ = writeln!(s, "{title}:");
@@ -189,8 +195,11 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         "sweep" => crate::cli_sweep::parse_sweep(rest),
         "merge" => crate::cli_sweep::parse_merge(rest),
         "figures" => crate::cli_sweep::parse_figures(rest),
+        "steer" => crate::cli_steer::parse_steer(rest),
+        "steer-map" => crate::cli_steer::parse_steer_map(rest),
+        "sequence" => crate::cli_steer::parse_sequence(rest),
         other => Err(UsageError(format!(
-            "unknown command '{other}': valid commands are run, sweep, merge, figures, help (see quadturn --help)"
+            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, help (see quadturn --help)"
         ))),
     }
 }
@@ -342,6 +351,9 @@ pub fn main(args: &[String]) -> i32 {
         Command::Sweep(a) => crate::cli_sweep::sweep(&a),
         Command::Merge(a) => crate::cli_sweep::merge(&a),
         Command::Figures(a) => crate::cli_sweep::figures(&a),
+        Command::Steer(a) => crate::cli_steer::steer(&a),
+        Command::SteerMap(a) => crate::cli_steer::steer_map(&a),
+        Command::Sequence(a) => crate::cli_steer::sequence(&a),
     }
 }
 

@@ -27,6 +27,8 @@ const MAX_CASCADE: usize = 16;
 /// not rising. A limb that lands just as the COM crosses the opposite support edge starts at
 /// G = 0 exactly, and rounding alone must not decide whether it stays down.
 const LOAD_TOL: f64 = 1e-9;
+/// Largest push impulse (g cm/s): 40 cm/s of velocity change for the default 25 g body.
+pub const MAX_PUSH: f64 = 1000.0;
 /// Width (s) to which an event time is located.
 const EVENT_TIME_TOL: f64 = 1e-10;
 
@@ -298,6 +300,26 @@ impl Simulation {
     }
     pub fn stance_count(&self) -> usize {
         self.n_stance
+    }
+
+    /// A push: a horizontal impulse `impulse` (g cm/s = dyn s, world frame) on the body, as a
+    /// jump of the COM velocity by impulse / m. The limb rules are then checked at once, as after
+    /// any event: a push can unbalance two-limb support or unload a limb on the spot.
+    pub fn push(&mut self, impulse: DVec2) -> Result<(), ParamError> {
+        for (name, v) in [("impulse x", impulse.x), ("impulse y", impulse.y)] {
+            if !v.is_finite() {
+                return Err(ParamError::new(name, v, format!("[-{MAX_PUSH}, {MAX_PUSH}] g cm/s")));
+            }
+        }
+        let size = impulse.length();
+        if size > MAX_PUSH {
+            return Err(ParamError::new("impulse", size, format!("[0, {MAX_PUSH}] g cm/s (its magnitude)")));
+        }
+        if self.failure.is_none() {
+            self.state.vel += impulse * self.inv_mass;
+            self.cascade();
+        }
+        Ok(())
     }
 
     /// Change the controls while running; stance paws stay where they are.

@@ -302,6 +302,8 @@ pub struct Steering {
     target: Controls,
     applied: Controls,
     start: Protocol,
+    /// Seconds for each control (in TABLE order) to cross its whole range.
+    slew_time: [f64; 5],
 }
 
 /// Time (s) for a control to cross its whole range after the start.
@@ -313,7 +315,24 @@ impl Steering {
     pub fn new(params: &Params) -> Steering {
         let stride = estimated_stride_period(params);
         let start = Protocol { warmup: 3.0 * stride, ramp: 3.0 * stride, settle: 0.0, measure: 0.0 };
-        Steering { target: params.controls, applied: params.controls.with_asymmetry_gain(0.0), start }
+        Steering { target: params.controls, applied: params.controls.with_asymmetry_gain(0.0), start, slew_time: [SLEW_TIME; 5] }
+    }
+
+    /// The same start, with controls that cross their range in these times (s, > 0; in the
+    /// order propulsion, bending, lateral force, lateral shift, axial shift).
+    pub fn with_slew_times(params: &Params, slew_time: [f64; 5]) -> Steering {
+        Steering { slew_time: slew_time.map(|t| t.max(1e-3)), ..Steering::new(params) }
+    }
+
+    /// Change how fast the controls follow their target (see `with_slew_times`).
+    pub fn set_slew_times(&mut self, slew_time: [f64; 5]) {
+        self.slew_time = slew_time.map(|t| t.max(1e-3));
+    }
+
+    /// Take these controls as both the target and the applied value (a schedule sets them).
+    pub fn hold(&mut self, controls: Controls) {
+        self.target = controls;
+        self.applied = controls;
     }
 
     pub fn target(&self) -> &Controls {
@@ -352,9 +371,9 @@ impl Steering {
         }
         let mut p = Params { controls: self.applied, ..Params::default() };
         let goal = Params { controls: self.target, ..Params::default() };
-        for s in TABLE.iter().filter(|s| s.group == Group::Controls) {
+        for (s, slew) in TABLE.iter().filter(|s| s.group == Group::Controls).zip(self.slew_time) {
             let (now, goal) = (p.get(s.id), goal.get(s.id));
-            let max_step = (s.max - s.min) * dt / SLEW_TIME;
+            let max_step = (s.max - s.min) * dt / slew;
             p.set(s.id, now + (goal - now).clamp(-max_step, max_step));
         }
         self.applied = p.controls;

@@ -8,8 +8,13 @@ use crate::geometry::Limb;
 use crate::limbs::Phase;
 use crate::metrics::{duty_ratios, recent};
 use crate::params::{spec_by_name, Controls, Group, ParamError, Params, TABLE};
-use crate::protocol::{self, Protocol, Steering, CONTROL_PERIOD};
+use crate::course::{CourseSpec, DEFAULT_RADIUS};
+use crate::dynamics::MAX_PUSH;
+use crate::protocol::{self, Protocol, Steering, CONTROL_PERIOD, SLEW_TIME};
+use crate::schedule::{self, Runner, Schedule};
+use crate::steer::{Pilot, Policy, PolicyKind, CONFIGURATIONS, PILOT_SLEW_TIMES};
 use crate::sweep::{run_group, Cell, Strategy};
+use glam::DVec2;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
@@ -69,6 +74,57 @@ fn control_spec(name: &str) -> Result<&'static crate::params::ParamSpec, JsError
         let names: Vec<&str> = TABLE.iter().filter(|s| s.group == Group::Controls).map(|s| s.name).collect();
         js_err(format!("unknown control '{name}': valid controls are {}", names.join(", ")))
     })
+}
+
+fn get_field(obj: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(obj, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+}
+
+fn number_field(obj: &JsValue, key: &str, range: &str) -> Result<Option<f64>, JsError> {
+    let v = get_field(obj, key);
+    if v.is_undefined() || v.is_null() {
+        return Ok(None);
+    }
+    v.as_f64().map(Some).ok_or_else(|| js_err(format!("invalid {key} = {}: not a number; valid range is {range}", js_text(&v))))
+}
+
+/// A goal from JS: {course: "point", x, y} (world cm) | {course: "corner"} | {course: "circle" |
+/// "eight", radius}, with `policy`, optional `cruise` (dyn) and `adaptSpeed`.
+fn goal_from_js(goal: &JsValue, sim: &dynamics::Simulation, default_cruise: f64) -> Result<(CourseSpec, Policy), JsError> {
+    if !goal.is_object() {
+        return Err(js_err(format!("invalid goal: expected an object with course and policy, got {}", js_text(goal))));
+    }
+    let course = get_field(goal, "course").as_string().unwrap_or_default();
+    let radius = || -> Result<f64, JsError> { Ok(number_field(goal, "radius", "[2, 100] cm")?.unwrap_or(DEFAULT_RADIUS)) };
+    let spec = match course.as_str() {
+        "point" => {
+            let need = |k: &str| number_field(goal, k, "[-10000, 10000] cm")?.ok_or_else(|| js_err(format!("missing {k}: a point goal needs x and y (cm)")));
+            let (x, y) = (need("x")?, need("y")?);
+            let world = DVec2::new(x, y);
+            if !world.is_finite() {
+                return Err(js_err(ParamError::new("x", x, "[-10000, 10000] cm".into())));
+            }
+            // Point goals are laid out relative to the animal: x ahead, y to the left.
+            let s = sim.state();
+            let rel = DVec2::from_angle(-s.yaw).rotate(world - s.pos);
+            CourseSpec::Point { x: rel.x, y: rel.y }
+        }
+        "corner" => CourseSpec::Corner,
+        "circle" => CourseSpec::Circle { radius: radius()? },
+        "eight" => CourseSpec::Eight { radius: radius()? },
+        other => return Err(js_err(format!("invalid course = '{other}': valid courses are point, corner, circle, eight"))),
+    };
+    spec.validate().map_err(js_err)?;
+    let policy_id = get_field(goal, "policy").as_string().unwrap_or_else(|| "paper".into());
+    let kind = PolicyKind::parse(&policy_id).map_err(|_| js_err(format!("invalid policy = '{policy_id}': valid policies are {}", PolicyKind::NAMES)))?;
+    let cruise = number_field(goal, "cruise", "the turning map's propulsion range, dyn")?.unwrap_or(default_cruise);
+    let adapt = get_field(goal, "adaptSpeed");
+    let adapt = if adapt.is_undefined() || adapt.is_null() {
+        None
+    } else {
+        Some(adapt.as_bool().ok_or_else(|| js_err(format!("invalid adaptSpeed = {}: valid values are true, false", js_text(&adapt))))?)
+    };
+    Ok((spec, Policy::new(kind, cruise, adapt).map_err(js_err)?))
 }
 
 /// Frame buffer layout: offsets into the `f64` frame, shared with JavaScript by `frameLayout()`.
@@ -160,6 +216,8 @@ struct Readout {
     stance_count: usize,
     /// "warm-up", "ramp" or "steering": where the start-up protocol is.
     stage: &'static str,
+    /// "manual", "goal" (the pilot steers) or "schedule".
+    mode: &'static str,
     failure: Option<FailureReadout>,
     target: Controls,
     applied: Controls,
@@ -306,8 +364,91 @@ pub fn sweep_group(base: JsValue, cells: JsValue) -> Result<JsValue, JsError> {
     to_js(&results)
 }
 
+/// Courses the pilot can follow.
+#[wasm_bindgen]
+pub fn courses() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: &'static str,
+        name: &'static str,
+        description: &'static str,
+        radius: Option<f64>,
+    }
+    to_js(&vec![
+        Row { id: "point", name: "To a point", description: "Click the canvas: the animal walks to that point.", radius: None },
+        Row { id: "corner", name: "Corner in a 40 x 40 cm arena", description: "Along a wall 8 cm from it, then a 90-degree left turn rounded to 6 cm, as in open-field arenas.", radius: None },
+        Row { id: "circle", name: "Circle", description: "One counter-clockwise lap of a circle of the given radius.", radius: Some(DEFAULT_RADIUS) },
+        Row { id: "eight", name: "Figure eight", description: "A left lap, then a right lap, of circles of the given radius.", radius: Some(DEFAULT_RADIUS) },
+    ])
+}
+
+/// The pilot's policies.
+#[wasm_bindgen]
+pub fn policies() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: String,
+        name: String,
+        description: String,
+    }
+    let kinds = Strategy::ALL.map(PolicyKind::Fixed).into_iter().chain([PolicyKind::Paper, PolicyKind::Best]);
+    let rows: Vec<Row> = kinds
+        .map(|k| {
+            let name = match k {
+                PolicyKind::Fixed(s) => format!("{} only", s.title()),
+                PolicyKind::Paper => "Paper: by speed".into(),
+                PolicyKind::Best => "Best configuration".into(),
+            };
+            Row { id: k.id(), name, description: k.describe() }
+        })
+        .collect();
+    to_js(&rows)
+}
+
+/// What the pilot can be turning with; `tag` colours the COM trace (0: no pilot).
+#[wasm_bindgen]
+pub fn configurations() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        tag: u8,
+        id: &'static str,
+        name: &'static str,
+    }
+    let rows: Vec<Row> = std::iter::once(Row { tag: 0, id: "manual", name: "No pilot" })
+        .chain(CONFIGURATIONS.iter().map(|c| Row { tag: c.tag(), id: c.id, name: c.name }))
+        .collect();
+    to_js(&rows)
+}
+
+/// Example schedules: {id, name, description, start (controls), schedule (the JSON object)}.
+#[wasm_bindgen(js_name = exampleSchedules)]
+pub fn example_schedules() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: &'static str,
+        name: &'static str,
+        description: &'static str,
+        start: Controls,
+        schedule: serde_json::Value,
+    }
+    let rows: Result<Vec<Row>, JsError> = schedule::examples()
+        .into_iter()
+        .map(|(id, name, description, json)| {
+            Ok(Row { id, name, description, start: schedule::example_start(id), schedule: serde_json::from_str(json).map_err(js_err)? })
+        })
+        .collect();
+    to_js(&rows?)
+}
+
+/// Largest push impulse (g cm/s).
+#[wasm_bindgen(js_name = pushLimit)]
+pub fn push_limit() -> f64 {
+    MAX_PUSH
+}
+
 /// The model stepping in the browser, steered while it runs.
 #[wasm_bindgen]
+#[derive(Clone)]
 pub struct Simulation {
     params: Params,
     sim: dynamics::Simulation,
@@ -319,6 +460,10 @@ pub struct Simulation {
     next_trace: f64,
     /// Events dropped from the front of the record so far.
     events_dropped: usize,
+    /// Configuration tag at each trace point (parallel to `trace`).
+    trace_tags: Vec<u8>,
+    pilot: Option<Pilot>,
+    runner: Option<Runner>,
 }
 
 impl Simulation {
@@ -334,6 +479,9 @@ impl Simulation {
             trace_count: 0,
             next_trace: 0.0,
             events_dropped: 0,
+            trace_tags: vec![0; TRACE_POINTS],
+            pilot: None,
+            runner: None,
         })
     }
 
@@ -341,15 +489,26 @@ impl Simulation {
         let p = self.sim.state().pos;
         self.trace[2 * self.trace_head] = p.x;
         self.trace[2 * self.trace_head + 1] = p.y;
+        self.trace_tags[self.trace_head] = self.pilot.as_ref().map_or(0, |p| p.tag());
         self.trace_head = (self.trace_head + 1) % TRACE_POINTS;
         self.trace_count = (self.trace_count + 1).min(TRACE_POINTS);
     }
 
     fn tick(&mut self, h: f64) {
         let t = self.sim.time();
-        let c = self.steering.update(t, h);
+        let c = match &mut self.runner {
+            Some(r) => {
+                let c = r.update(&self.sim);
+                self.steering.hold(c);
+                c
+            }
+            None => self.steering.update(t, h),
+        };
         self.sim.apply_controls(c);
         self.sim.advance(h);
+        if let Some(p) = &mut self.pilot {
+            p.update(&self.sim, &mut self.steering, h);
+        }
         if self.sim.time() >= self.next_trace {
             self.push_trace();
             self.next_trace = self.sim.time() + TRACE_INTERVAL;
@@ -405,7 +564,10 @@ impl Simulation {
         }
         let end = self.sim.time() + seconds;
         while self.sim.failure().is_none() && self.sim.time() < end - 1e-12 {
-            let h = CONTROL_PERIOD.min(end - self.sim.time());
+            let mut h = CONTROL_PERIOD.min(end - self.sim.time());
+            if let Some(r) = &self.runner {
+                h = r.tick_length(self.sim.time(), self.params.numerics.dt, h);
+            }
             self.tick(h);
         }
         Ok(())
@@ -484,6 +646,7 @@ impl Simulation {
             duty_ratio_hind: hind,
             stance_count: self.sim.stance_count(),
             stage: self.steering.stage(t),
+            mode: if self.runner.is_some() { "schedule" } else if self.pilot.is_some() { "goal" } else { "manual" },
             failure: self.sim.failure().map(|f| FailureReadout {
                 time: f.time,
                 reason: f.reason,
@@ -515,5 +678,144 @@ impl Simulation {
     /// The parameters this simulation was built from, with the current control targets.
     pub fn params(&self) -> Result<JsValue, JsError> {
         to_js(&Params { controls: *self.steering.target(), ..self.params })
+    }
+
+    /// Address of the trace's configuration tags: a `tracePoints` u8 ring parallel to the trace.
+    #[wasm_bindgen(js_name = traceTagPtr)]
+    pub fn trace_tag_ptr(&self) -> *const u8 {
+        self.trace_tags.as_ptr()
+    }
+
+    /// Hand the controls to the pilot, on a course laid out from the animal's current pose (see
+    /// `goal_from_js`). A schedule that was running stops.
+    #[wasm_bindgen(js_name = setGoal)]
+    pub fn set_goal(&mut self, goal: JsValue) -> Result<(), JsError> {
+        let (spec, policy) = goal_from_js(&goal, &self.sim, self.steering.target().propulsion)?;
+        let pilot = Pilot::new(spec, policy, &self.sim).map_err(js_err)?;
+        self.runner = None;
+        self.steering.set_slew_times(PILOT_SLEW_TIMES);
+        self.pilot = Some(pilot);
+        Ok(())
+    }
+
+    /// Back to the sliders; they start from what the pilot last applied.
+    #[wasm_bindgen(js_name = clearGoal)]
+    pub fn clear_goal(&mut self) {
+        if self.pilot.take().is_some() {
+            let applied = *self.steering.applied();
+            self.steering.set_target(applied);
+            self.steering.set_slew_times([SLEW_TIME; 5]);
+        }
+    }
+
+    /// The course being followed: {points, arena, goal} (cm), or null.
+    #[wasm_bindgen(js_name = coursePath)]
+    pub fn course_path(&self) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Path {
+            points: Vec<[f64; 2]>,
+            arena: Option<Vec<[f64; 2]>>,
+            goal: [f64; 2],
+        }
+        let Some(p) = &self.pilot else { return Ok(JsValue::NULL) };
+        let c = &p.course;
+        let pts = c.points.iter().step_by(4).chain(c.points.last()).map(|q| [q.x, q.y]).collect();
+        to_js(&Path { points: pts, arena: c.arena.map(|a| a.iter().map(|q| [q.x, q.y]).collect()), goal: [c.end().x, c.end().y] })
+    }
+
+    /// The pilot's state, or null without a goal.
+    #[wasm_bindgen(js_name = steerStatus)]
+    pub fn steer_status(&self) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct Status {
+            course: String,
+            policy: String,
+            configuration: &'static str,
+            configuration_name: &'static str,
+            tag: u8,
+            desired_curvature: Option<f64>,
+            progress: f64,
+            path_error: Option<f64>,
+            reached: bool,
+            finished: bool,
+            time_to_goal: Option<f64>,
+            elapsed: f64,
+            path_error_rms: Option<f64>,
+            path_error_max: Option<f64>,
+            fell: bool,
+        }
+        let Some(p) = &self.pilot else { return Ok(JsValue::NULL) };
+        let conf = p.decision.map(|d| &CONFIGURATIONS[d.configuration]);
+        to_js(&Status {
+            course: p.course.spec.label(),
+            policy: p.policy.kind.id(),
+            configuration: conf.map_or("none", |c| c.id),
+            configuration_name: conf.map_or("not yet", |c| c.name),
+            tag: p.tag(),
+            desired_curvature: p.decision.map(|d| d.desired_curvature),
+            progress: p.progress(&self.sim),
+            path_error: p.course.follow_path.then_some(p.tracker.error),
+            reached: p.finished.is_some_and(|f| f.1),
+            finished: p.finished.is_some(),
+            time_to_goal: p.finished.filter(|f| f.1).map(|f| f.0 - p.started),
+            elapsed: p.finished.map_or(self.sim.time(), |f| f.0) - p.started,
+            path_error_rms: p.path_error_rms(),
+            path_error_max: p.path_error_max(),
+            fell: self.sim.failure().is_some(),
+        })
+    }
+
+    /// A push: an impulse (g cm/s, world frame) on the body, at most `pushLimit()` in size.
+    pub fn push(&mut self, jx: f64, jy: f64) -> Result<(), JsError> {
+        self.sim.push(DVec2::new(jx, jy)).map_err(js_err)
+    }
+
+    /// An exact copy in the same state (trace, goal and schedule too) that runs on its own.
+    pub fn fork(&self) -> Simulation {
+        self.clone()
+    }
+
+    /// Start a schedule now (times and touchdown counts from now); it overrides the sliders and
+    /// any goal until it is cleared. Errors name the step, the field, the value and the range.
+    #[wasm_bindgen(js_name = setSchedule)]
+    pub fn set_schedule(&mut self, schedule: JsValue) -> Result<(), JsError> {
+        let text = js_sys::JSON::stringify(&schedule).map_err(|_| js_err("invalid schedule: not serialisable to JSON"))?;
+        let s = Schedule::from_json(&String::from(text), &self.params.body).map_err(js_err)?;
+        self.clear_goal();
+        self.runner = Some(Runner::new(s, &self.sim));
+        Ok(())
+    }
+
+    /// Stop the schedule; the sliders take over from the controls it left.
+    #[wasm_bindgen(js_name = clearSchedule)]
+    pub fn clear_schedule(&mut self) {
+        self.runner = None;
+    }
+
+    /// {steps, applied: [{index, trigger, triggerTime, at}], done}, or null.
+    #[wasm_bindgen(js_name = scheduleStatus)]
+    pub fn schedule_status(&self) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct AppliedOut {
+            index: usize,
+            trigger: String,
+            trigger_time: f64,
+            at: f64,
+        }
+        #[derive(Serialize)]
+        struct Status {
+            steps: usize,
+            applied: Vec<AppliedOut>,
+            done: bool,
+        }
+        let Some(r) = &self.runner else { return Ok(JsValue::NULL) };
+        let applied = r
+            .applied()
+            .into_iter()
+            .map(|a| AppliedOut { index: a.index, trigger: r.schedule.steps[a.index].trigger.describe(), trigger_time: a.trigger_time - r.start, at: a.applied_at - r.start })
+            .collect();
+        to_js(&Status { steps: r.schedule.steps.len(), applied, done: r.done() })
     }
 }

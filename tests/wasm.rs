@@ -124,3 +124,80 @@ fn the_standard_run_equals_the_native_one() {
         assert_eq!(o[key], fixture[key], "{key}");
     }
 }
+
+fn status(v: &JsValue, key: &str) -> JsValue {
+    assert!(!v.is_null(), "no status");
+    get(v, key)
+}
+
+#[wasm_bindgen_test]
+fn the_pilot_walks_the_corner_and_tags_the_trace() {
+    let mut sim = Simulation::new(num(&[("propulsion", 700.0), ("axial-shift", 1.0)])).unwrap();
+    sim.advance(1.0).unwrap();
+    let goal = obj(&[("course", JsValue::from_str("corner")), ("policy", JsValue::from_str("paper"))]);
+    sim.set_goal(goal).unwrap();
+    assert_eq!(get(&sim.readout().unwrap(), "mode").as_string().unwrap(), "goal");
+    let path = sim.course_path().unwrap();
+    assert_eq!(js_sys::Array::from(&get(&path, "arena")).length(), 4);
+    let mut k = 0;
+    while !status(&sim.steer_status().unwrap(), "finished").as_bool().unwrap() && k < 300 {
+        sim.advance(0.1).unwrap();
+        k += 1;
+    }
+    let s = sim.steer_status().unwrap();
+    assert!(status(&s, "reached").as_bool().unwrap(), "{:?}", s);
+    assert!(!status(&s, "fell").as_bool().unwrap());
+    assert!(status(&s, "timeToGoal").as_f64().unwrap() > 2.0);
+    // SAFETY: the tag ring is the simulation's own buffer of tracePoints bytes, alive here.
+    let tags = unsafe { std::slice::from_raw_parts(sim.trace_tag_ptr(), sim.trace_count()) };
+    assert!(tags.contains(&2), "lateral force (tag 2) used in the corner: {:?}", &tags[..tags.len().min(40)]);
+    sim.clear_goal();
+    assert_eq!(get(&sim.readout().unwrap(), "mode").as_string().unwrap(), "manual");
+    assert!(sim.steer_status().unwrap().is_null());
+    // Bad goals name the field.
+    let bad = obj(&[("course", JsValue::from_str("circle")), ("radius", JsValue::from_f64(1.0))]);
+    assert_eq!(message(sim.set_goal(bad).unwrap_err()), "invalid radius = 1: valid range is [2, 100] cm");
+    let bad = obj(&[("course", JsValue::from_str("corner")), ("policy", JsValue::from_str("fast"))]);
+    assert!(message(sim.set_goal(bad).unwrap_err()).starts_with("invalid policy = 'fast'"));
+    let bad = obj(&[("course", JsValue::from_str("point")), ("x", JsValue::from_f64(3.0))]);
+    assert!(message(sim.set_goal(bad).unwrap_err()).starts_with("missing y"));
+}
+
+#[wasm_bindgen_test]
+fn a_fork_runs_on_from_the_same_state() {
+    let mut a = Simulation::new(num(&[("propulsion", 330.0), ("axial-shift", 1.0), ("bending", 0.3)])).unwrap();
+    a.advance(1.0).unwrap();
+    a.advance(1.0).unwrap();
+    let mut b = a.fork();
+    a.advance(1.0).unwrap();
+    b.advance(1.0).unwrap();
+    assert_eq!(frame(&mut a), frame(&mut b));
+    b.set_control("bending", 0.0).unwrap();
+    a.advance(1.0).unwrap();
+    b.advance(1.0).unwrap();
+    assert_ne!(frame(&mut a), frame(&mut b));
+}
+
+#[wasm_bindgen_test]
+fn pushes_and_schedules_from_js() {
+    let mut sim = Simulation::new(num(&[("propulsion", 330.0), ("axial-shift", 1.0)])).unwrap();
+    sim.advance(1.0).unwrap();
+    assert!(message(sim.push(f64::NAN, 0.0).unwrap_err()).starts_with("invalid impulse x = NaN"));
+    assert!(message(sim.push(2000.0, 0.0).unwrap_err()).starts_with("invalid impulse = 2000"));
+    sim.push(0.0, 1000.0).unwrap();
+    sim.advance(1.0).unwrap();
+    assert!(sim.failed(), "a 40 cm/s shove sideways fells it");
+
+    let mut sim = Simulation::new(num(&[("propulsion", 330.0), ("axial-shift", 1.0)])).unwrap();
+    let bad: JsValue = js_sys::JSON::parse(r#"{"steps": [{"t": 1, "set": {"lateral-force": 900}}]}"#).unwrap();
+    assert_eq!(message(sim.set_schedule(bad).unwrap_err()), "steps[0].set.lateral-force: invalid lateral-force = 900: valid range is [-500, 500] dyn");
+    let s: JsValue = js_sys::JSON::parse(r#"{"steps": [{"t": 0.505, "set": {"lateral-force": 100}}]}"#).unwrap();
+    sim.set_schedule(s).unwrap();
+    sim.advance(1.0).unwrap();
+    let st = sim.schedule_status().unwrap();
+    let applied = js_sys::Array::from(&get(&st, "applied"));
+    assert_eq!(applied.length(), 1);
+    assert!((get(&applied.get(0), "at").as_f64().unwrap() - 0.505).abs() < 1e-9);
+    assert!(get(&st, "done").as_bool().unwrap());
+    assert_eq!(get(&get(&sim.readout().unwrap(), "applied"), "lateral_force").as_f64().unwrap(), 100.0);
+}

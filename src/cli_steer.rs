@@ -1,0 +1,234 @@
+//! The `steer`, `steer-map` and `sequence` commands: a course under a policy, the turning map
+//! the pilot reads, and a schedule of control changes.
+
+use crate::cli::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, Command, UsageError};
+use crate::cli_sweep::write_atomic;
+use crate::course::{CourseSpec, DEFAULT_RADIUS};
+use crate::params::{spec_by_name, Group, Params, TABLE};
+use crate::schedule::{self, Schedule};
+use crate::steer::{self, Policy, PolicyKind, DEFAULT_CRUISE};
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, PartialEq)]
+pub struct SteerArgs {
+    pub params: Params,
+    pub course: CourseSpec,
+    pub policy: Policy,
+    pub max_time: Option<f64>,
+    pub trajectory: Option<PathBuf>,
+}
+
+#[derive(Debug, PartialEq)]
+pub struct MapArgs {
+    pub params: Params,
+    pub out: PathBuf,
+}
+
+#[derive(Debug, PartialEq)]
+pub struct SequenceArgs {
+    pub params: Params,
+    pub schedule: Schedule,
+    pub duration: f64,
+    pub trajectory: Option<PathBuf>,
+}
+
+fn usage(msg: String) -> UsageError {
+    UsageError(msg)
+}
+
+fn err(e: impl std::fmt::Display) -> UsageError {
+    UsageError(e.to_string())
+}
+
+const MAX_TIME_RANGE: &str = "(0, 10000] s";
+const YES_NO: &str = "yes | no";
+
+pub fn parse_steer(args: &[String]) -> Result<Command, UsageError> {
+    let opts = ["course", "policy", "cruise", "adapt-speed", "max-time", "trajectory"];
+    let known = |name: &str| match name {
+        "course" => Some(Arg::Value(CourseSpec::NAMES.into())),
+        "policy" => Some(Arg::Value(PolicyKind::NAMES.into())),
+        "cruise" => Some(Arg::Value("the turning map's propulsion range, dyn".into())),
+        "adapt-speed" => Some(Arg::Value(YES_NO.into())),
+        "max-time" => Some(Arg::Value(MAX_TIME_RANGE.into())),
+        "trajectory" => Some(Arg::Value("a file path".into())),
+        _ => model_option(name),
+    };
+    let mut names: Vec<String> = opts.iter().map(|o| format!("--{o}")).collect();
+    names.extend(model_option_names());
+    let (pairs, _) = scan(args, &known, &names, false)?;
+    let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
+    let mut params = Params::default();
+    for (name, value) in &pairs {
+        if !opts.contains(&name.as_str()) {
+            apply_model_option(&mut params, name, value.as_deref().unwrap_or(""))?;
+        }
+    }
+    params.validate().map_err(err)?;
+    let course = CourseSpec::parse(&get("course").ok_or_else(|| usage(format!("missing --course: valid values are {}", CourseSpec::NAMES)))?).map_err(err)?;
+    let kind = PolicyKind::parse(&get("policy").unwrap_or_else(|| "paper".into())).map_err(err)?;
+    let cruise = match get("cruise") {
+        Some(v) => parse_number("cruise", &v, "the turning map's propulsion range, dyn")?,
+        None => DEFAULT_CRUISE,
+    };
+    let adapt = match get("adapt-speed").as_deref() {
+        None => None,
+        Some("yes") => Some(true),
+        Some("no") => Some(false),
+        Some(v) => return Err(usage(format!("invalid adapt-speed = '{v}': valid values are {YES_NO}"))),
+    };
+    let policy = Policy::new(kind, cruise, adapt).map_err(err)?;
+    let max_time = match get("max-time") {
+        Some(v) => {
+            let m = parse_number("max-time", &v, MAX_TIME_RANGE)?;
+            if !(m.is_finite() && m > 0.0 && m <= 1e4) {
+                return Err(usage(format!("invalid max-time = {m}: valid range is {MAX_TIME_RANGE}")));
+            }
+            Some(m)
+        }
+        None => None,
+    };
+    Ok(Command::Steer(SteerArgs { params, course, policy, max_time, trajectory: get("trajectory").map(PathBuf::from) }))
+}
+
+pub fn parse_steer_map(args: &[String]) -> Result<Command, UsageError> {
+    let known = |name: &str| if name == "out" { Some(Arg::Value("a file path".into())) } else { model_option(name) };
+    let mut names = vec!["--out".to_string()];
+    names.extend(model_option_names());
+    let (pairs, _) = scan(args, &known, &names, false)?;
+    let mut params = Params::default();
+    let mut out = None;
+    for (name, value) in &pairs {
+        let value = value.as_deref().unwrap_or("");
+        if name == "out" {
+            out = Some(PathBuf::from(value));
+        } else {
+            apply_model_option(&mut params, name, value)?;
+        }
+    }
+    params.validate().map_err(err)?;
+    let out = out.ok_or_else(|| usage("missing --out: valid form is a file path".into()))?;
+    Ok(Command::SteerMap(MapArgs { params, out }))
+}
+
+pub fn parse_sequence(args: &[String]) -> Result<Command, UsageError> {
+    let opts = ["schedule", "duration", "trajectory"];
+    let known = |name: &str| match name {
+        "schedule" => Some(Arg::Value("a JSON file path".into())),
+        "duration" => Some(Arg::Value(schedule::DURATION_RANGE.into())),
+        "trajectory" => Some(Arg::Value("a file path".into())),
+        _ => spec_by_name(name).filter(|p| p.name == name).map(|p| Arg::Value(p.range_text())).or_else(|| model_option(name)),
+    };
+    let mut names: Vec<String> = opts.iter().map(|o| format!("--{o}")).collect();
+    names.extend(TABLE.iter().filter(|p| p.group == Group::Controls).map(|p| format!("--{}", p.name)));
+    names.extend(model_option_names());
+    let (pairs, _) = scan(args, &known, &names, false)?;
+    let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
+    let mut params = Params::default();
+    for (name, value) in &pairs {
+        if !opts.contains(&name.as_str()) {
+            apply_model_option(&mut params, name, value.as_deref().unwrap_or(""))?;
+        }
+    }
+    params.validate().map_err(err)?;
+    let path = get("schedule").ok_or_else(|| usage("missing --schedule: valid form is a JSON file path".into()))?;
+    let text = std::fs::read_to_string(&path).map_err(|e| usage(format!("cannot read --schedule '{path}': {e}")))?;
+    let schedule = Schedule::from_json(&text, &params.body).map_err(|e| usage(format!("{path}: {e}")))?;
+    let duration = match get("duration") {
+        Some(v) => {
+            let d = parse_number("duration", &v, schedule::DURATION_RANGE)?;
+            schedule::check_duration(d).map_err(err)?;
+            d
+        }
+        None => schedule.default_duration(&params),
+    };
+    Ok(Command::Sequence(SequenceArgs { params, schedule, duration, trajectory: get("trajectory").map(PathBuf::from) }))
+}
+
+fn write_or_report(path: &Path, text: &str) -> i32 {
+    match write_atomic(path, text) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("quadturn: cannot write '{}': {e}", path.display());
+            1
+        }
+    }
+}
+
+pub fn steer(a: &SteerArgs) -> i32 {
+    let (report, traj) = match steer::run_course(&a.params, a.course, a.policy, a.max_time) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("quadturn: {e}");
+            return 2;
+        }
+    };
+    if let Some(p) = &a.trajectory {
+        let code = write_or_report(p, &steer::trajectory_csv(&traj, true));
+        if code != 0 {
+            return code;
+        }
+    }
+    println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
+    0
+}
+
+pub fn steer_map(a: &MapArgs) -> i32 {
+    let map = match steer::measure_map(&a.params) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("quadturn: {e}");
+            return 2;
+        }
+    };
+    let text = serde_json::to_string(&map).unwrap_or_default() + "\n";
+    let code = write_or_report(&a.out, &text);
+    if code == 0 {
+        for (c, rows) in steer::CONFIGURATIONS.iter().zip(&map.rows) {
+            let caps: Vec<String> = rows.iter().map(|r| format!("{:.3}", r.capacity())).collect();
+            eprintln!("{:<28} capacity by propulsion: {}", c.id, caps.join(" "));
+        }
+    }
+    code
+}
+
+pub fn sequence(a: &SequenceArgs) -> i32 {
+    let (report, traj) = match schedule::run(&a.params, &a.schedule, a.duration) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("quadturn: {e}");
+            return 2;
+        }
+    };
+    if let Some(p) = &a.trajectory {
+        let code = write_or_report(p, &steer::trajectory_csv(&traj, false));
+        if code != 0 {
+            return code;
+        }
+    }
+    println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
+    0
+}
+
+/// Help lines for these commands.
+pub fn help_usage() -> String {
+    "  quadturn steer --course corner|circle:R|eight[:R]|point:X,Y [--policy P] [--cruise F0]\n\
+     \x20                [--adapt-speed yes|no] [--max-time S] [--trajectory FILE.csv] [model options]\n\
+     \x20 quadturn sequence --schedule FILE.json [--duration S] [--trajectory FILE.csv] [controls] [model options]\n\
+     \x20 quadturn steer-map --out FILE.json [model options]\n"
+        .to_string()
+}
+
+pub fn help_text() -> String {
+    format!(
+        "`steer` walks a course with the pilot: a 90-degree corner in a 40 x 40 cm arena, one lap of a\n\
+         circle of radius R cm, a figure eight of two laps of radius R (default {DEFAULT_RADIUS}), or to a point.\n\
+         Policies: {} (default paper); the cruise propulsion\n\
+         defaults to {DEFAULT_CRUISE} dyn; speed adaptation (slowing for sharp turns) is on for paper and best.\n\
+         It prints a JSON report (time to goal, path error, falls) and writes the trajectory as CSV.\n\
+         `sequence` applies a JSON schedule of control changes at given times or touchdowns (see\n\
+         docs/STEERING.md) from a start at the given controls, and reports each segment.\n\
+         `steer-map` measures the turning map the pilot reads (src/turning_map.json).\n",
+        PolicyKind::NAMES
+    )
+}
