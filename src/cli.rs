@@ -20,6 +20,7 @@ pub enum Command {
     Steer(crate::cli_steer::SteerArgs),
     SteerMap(crate::cli_steer::MapArgs),
     Sequence(crate::cli_steer::SequenceArgs),
+    SteerReport(crate::cli_steer::ReportArgs),
 }
 
 #[derive(Debug, PartialEq)]
@@ -198,8 +199,9 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         "steer" => crate::cli_steer::parse_steer(rest),
         "steer-map" => crate::cli_steer::parse_steer_map(rest),
         "sequence" => crate::cli_steer::parse_sequence(rest),
+        "steer-report" => crate::cli_steer::parse_steer_report(rest),
         other => Err(UsageError(format!(
-            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, help (see quadturn --help)"
+            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, steer-report, help (see quadturn --help)"
         ))),
     }
 }
@@ -354,6 +356,7 @@ pub fn main(args: &[String]) -> i32 {
         Command::Steer(a) => crate::cli_steer::steer(&a),
         Command::SteerMap(a) => crate::cli_steer::steer_map(&a),
         Command::Sequence(a) => crate::cli_steer::sequence(&a),
+        Command::SteerReport(a) => crate::cli_steer::steer_report(&a),
     }
 }
 

@@ -25,6 +25,11 @@ pub struct MapArgs {
 }
 
 #[derive(Debug, PartialEq)]
+pub struct ReportArgs {
+    pub out: PathBuf,
+}
+
+#[derive(Debug, PartialEq)]
 pub struct SequenceArgs {
     pub params: Params,
     pub schedule: Schedule,
@@ -109,6 +114,28 @@ pub fn parse_steer_map(args: &[String]) -> Result<Command, UsageError> {
     params.validate().map_err(err)?;
     let out = out.ok_or_else(|| usage("missing --out: valid form is a file path".into()))?;
     Ok(Command::SteerMap(MapArgs { params, out }))
+}
+
+pub fn parse_steer_report(args: &[String]) -> Result<Command, UsageError> {
+    let known = |name: &str| (name == "out").then(|| Arg::Value("a directory".into()));
+    let (pairs, _) = scan(args, &known, &["--out".to_string()], false)?;
+    let out = pairs.into_iter().find_map(|(_, v)| v).ok_or_else(|| usage("missing --out: valid form is a directory".into()))?;
+    Ok(Command::SteerReport(ReportArgs { out: PathBuf::from(out) }))
+}
+
+pub fn steer_report(a: &ReportArgs) -> i32 {
+    let t0 = std::time::Instant::now();
+    match crate::steer_report::write(&a.out) {
+        Ok(table) => {
+            print!("{table}");
+            eprintln!("steer-report: {} courses x 5 policies x {} cruise speeds in {:.1} s, written to {}", crate::steer_report::COURSES.len(), crate::steer_report::CRUISES.len(), t0.elapsed().as_secs_f64(), a.out.display());
+            0
+        }
+        Err(e) => {
+            eprintln!("quadturn: {e}");
+            1
+        }
+    }
 }
 
 pub fn parse_sequence(args: &[String]) -> Result<Command, UsageError> {
@@ -215,7 +242,8 @@ pub fn help_usage() -> String {
     "  quadturn steer --course corner|circle:R|eight[:R]|point:X,Y [--policy P] [--cruise F0]\n\
      \x20                [--adapt-speed yes|no] [--max-time S] [--trajectory FILE.csv] [model options]\n\
      \x20 quadturn sequence --schedule FILE.json [--duration S] [--trajectory FILE.csv] [controls] [model options]\n\
-     \x20 quadturn steer-map --out FILE.json [model options]\n"
+     \x20 quadturn steer-map --out FILE.json [model options]\n\
+     \x20 quadturn steer-report --out DIR\n"
         .to_string()
 }
 
@@ -228,7 +256,8 @@ pub fn help_text() -> String {
          It prints a JSON report (time to goal, path error, falls) and writes the trajectory as CSV.\n\
          `sequence` applies a JSON schedule of control changes at given times or touchdowns (see\n\
          docs/STEERING.md) from a start at the given controls, and reports each segment.\n\
-         `steer-map` measures the turning map the pilot reads (src/turning_map.json).\n",
+         `steer-map` measures the turning map the pilot reads (src/turning_map.json); `steer-report`\n\
+         runs every policy on every course and writes a table and one SVG per course.\n",
         PolicyKind::NAMES
     )
 }

@@ -16,6 +16,9 @@ pub const ARENA: f64 = 40.0;
 /// Distance of the corner course from the arena walls (cm), and the radius of its corner.
 const WALL_CLEARANCE: f64 = 8.0;
 const CORNER_RADIUS: f64 = 6.0;
+/// Straight lead-in of the circle and the figure eight (cm): room to slow down before the turn,
+/// as the corner course has its first straight.
+pub const LEAD_IN: f64 = 10.0;
 /// Default and valid radii of the circle and the figure eight (cm).
 pub const DEFAULT_RADIUS: f64 = 10.0;
 pub const RADIUS_RANGE: (f64, f64) = (2.0, 100.0);
@@ -25,6 +28,9 @@ const SEARCH_AHEAD: f64 = 15.0;
 /// Farther than this from the path (cm), the animal is off course and its progress stops: a wide
 /// circle also comes back to the start, but has not followed the course.
 pub const TRACK_RADIUS: f64 = 10.0;
+/// A run that was ever farther than this from the path (cm) did not follow the course, even if
+/// it reached its end.
+pub const OFF_COURSE: f64 = 15.0;
 
 /// What to follow.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -34,9 +40,9 @@ pub enum CourseSpec {
     Point { x: f64, y: f64 },
     /// A 90-degree left corner in a 40 x 40 cm arena: 8 cm from the walls, rounded to 6 cm.
     Corner,
-    /// One counter-clockwise lap of a circle of this radius (cm).
+    /// A 10-cm straight lead-in, then one counter-clockwise lap of a circle of this radius (cm).
     Circle { radius: f64 },
-    /// A figure eight: a left lap, then a right lap, of circles of this radius (cm).
+    /// A 10-cm lead-in, then a figure eight: a left lap, then a right lap, of this radius (cm).
     Eight { radius: f64 },
 }
 
@@ -143,10 +149,12 @@ impl Course {
                     true,
                 )
             }
-            CourseSpec::Circle { radius } => (vec![Piece::Arc(2.0 * PI * radius, 1.0 / radius)], None, true),
-            CourseSpec::Eight { radius } => {
-                (vec![Piece::Arc(2.0 * PI * radius, 1.0 / radius), Piece::Arc(2.0 * PI * radius, -1.0 / radius)], None, true)
-            }
+            CourseSpec::Circle { radius } => (vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius)], None, true),
+            CourseSpec::Eight { radius } => (
+                vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius), Piece::Arc(2.0 * PI * radius, -1.0 / radius)],
+                None,
+                true,
+            ),
         };
         let (mut points, mut curvature) = (vec![frame(DVec2::ZERO)], vec![0.0]);
         let (mut p, mut psi) = (DVec2::ZERO, 0.0_f64);
@@ -184,6 +192,12 @@ impl Course {
 
     pub fn end(&self) -> DVec2 {
         self.points[self.points.len() - 1]
+    }
+
+    /// The path sample nearest to `pos` among those up to SEARCH_AHEAD cm on from sample i.
+    pub fn nearest_from(&self, i: usize, pos: DVec2) -> usize {
+        let hi = (i + ((SEARCH_AHEAD / SAMPLE) as usize).max(1)).min(self.points.len() - 1);
+        (i..=hi).min_by(|&a, &b| self.points[a].distance_squared(pos).total_cmp(&self.points[b].distance_squared(pos))).unwrap_or(i)
     }
 
     /// Unit tangent at sample `i`.
@@ -286,12 +300,15 @@ mod tests {
     #[test]
     fn circle_closes_and_has_the_right_radius_and_length() {
         let c = Course::new(CourseSpec::Circle { radius: 10.0 }, DVec2::new(1.0, 2.0), 0.3).unwrap();
-        let centre = DVec2::new(1.0, 2.0) + DVec2::from_angle(0.3 + FRAC_PI_2) * 10.0;
-        for p in &c.points {
-            assert!((p.distance(centre) - 10.0).abs() < 1e-9);
+        let entry = DVec2::new(1.0, 2.0) + DVec2::from_angle(0.3) * LEAD_IN;
+        let centre = entry + DVec2::from_angle(0.3 + FRAC_PI_2) * 10.0;
+        for (p, k) in c.points.iter().zip(&c.curvature) {
+            if *k != 0.0 {
+                assert!((p.distance(centre) - 10.0).abs() < 1e-9);
+            }
         }
-        assert!(c.end().distance(DVec2::new(1.0, 2.0)) < 1e-9);
-        assert!((c.length() - 2.0 * PI * 10.0).abs() < 0.01);
+        assert!(c.end().distance(entry) < 1e-9);
+        assert!((c.length() - LEAD_IN - 2.0 * PI * 10.0).abs() < 0.01);
     }
 
     #[test]
@@ -313,11 +330,13 @@ mod tests {
         let mut t = Tracker::new();
         // Walk the first lap: at its end the COM is back at the crossing, which is also the start
         // of the second lap but never the (far-away in index) final end.
-        let lap = c.points.len() / 2;
+        let lead = (LEAD_IN / SAMPLE) as usize;
+        let lap = lead + (c.points.len() - lead) / 2;
         for i in (0..=lap).step_by(8) {
             t.update(&c, c.points[i] + DVec2::new(0.0, 0.3));
         }
-        assert!((t.progress(&c) - 0.5).abs() < 0.02, "{}", t.progress(&c));
+        let want = lap as f64 / (c.points.len() - 1) as f64;
+        assert!((t.progress(&c) - want).abs() < 0.02, "{} vs {want}", t.progress(&c));
         assert!(!t.past_end);
         assert!(t.error < 0.4);
     }

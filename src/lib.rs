@@ -26,6 +26,8 @@ pub mod params;
 pub mod protocol;
 pub mod schedule;
 pub mod steer;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod steer_report;
 pub mod support;
 pub mod sweep;
 #[cfg(target_arch = "wasm32")]

@@ -10,7 +10,7 @@
 //! A policy picks the configuration; with speed adaptation it also slows down when the demand
 //! ahead exceeds what it can deliver at the cruise speed, and speeds up again after.
 
-use crate::course::{Course, CourseSpec, Tracker, GOAL_RADIUS};
+use crate::course::{Course, CourseSpec, Tracker, GOAL_RADIUS, OFF_COURSE};
 use crate::dynamics::Simulation;
 use crate::geometry::Limb;
 use crate::limbs::{LimbEvent, Transition};
@@ -325,14 +325,17 @@ impl Policy {
 /// move touchdown targets, and faster than this they make the model fall.
 pub const PILOT_SLEW_TIMES: [f64; 5] = [2.0, 1.0, 2.0, 4.0, 4.0];
 /// Demand headroom: the speed is chosen so that the policy can deliver this much more than asked
-/// (the map is of steady turns; a turn being entered lags its command by strides). Measured on
-/// the three courses: 1.2 leaves the best policy overshooting the circle by 10 cm, 2 by 8.
+/// (the map is of steady turns; a turn being entered lags its command by half a second). On the
+/// report's courses at 700 dyn cruise, 1.3 leaves the best policy up to 6.7 cm off the path, 2
+/// up to 5.4 cm.
 const HEADROOM: f64 = 2.0;
 /// Pure-pursuit look-ahead: LOOKAHEAD_BASE cm plus LOOKAHEAD_TIME seconds of travel.
 const LOOKAHEAD_BASE: f64 = 6.0;
 const LOOKAHEAD_TIME: f64 = 0.5;
 /// How far ahead (s of travel, plus cm) the pilot looks for sharp path stretches to slow for.
 const ANTICIPATE_TIME: f64 = 1.5;
+/// Seconds ahead the pursuit aims from (see `Pilot::decide`).
+const PREDICTION: f64 = 0.3;
 const ANTICIPATE_BASE: f64 = 6.0;
 
 /// One decision of the pilot.
@@ -460,9 +463,16 @@ impl Pilot {
         let speed = s.vel.length().max(map.speed(propulsion_now));
         let look = LOOKAHEAD_BASE + LOOKAHEAD_TIME * speed;
         let i = self.tracker.index;
-        let target = if self.course.follow_path { self.course.point_ahead(i, look) } else { self.course.end() };
-        let to = target - s.pos;
-        let alpha = wrap(to.y.atan2(to.x) - s.yaw);
+        // Pursue from where the animal will be when a new command has taken hold: the turn
+        // answers a command within about half a second (docs/STEERING.md), so aim from the pose
+        // PREDICTION seconds on along the arc it is turning on now.
+        let travel = speed * PREDICTION;
+        let turning = if speed > 1e-6 { s.omega / speed } else { 0.0 };
+        let (pos, yaw) = along_arc(s.pos, s.yaw, turning, travel);
+        let ip = if self.course.follow_path { self.course.nearest_from(i, pos) } else { i };
+        let target = if self.course.follow_path { self.course.point_ahead(ip, look) } else { self.course.end() };
+        let to = target - pos;
+        let alpha = wrap(to.y.atan2(to.x) - yaw);
         let dist = to.length().max(1e-6).min(look);
         let policy = &self.policy;
         // Behind the animal, pure pursuit asks for little; turn as sharply as it can instead.
@@ -481,6 +491,13 @@ impl Pilot {
         let t = map.intensity(c, f0, kappa);
         Decision { t: sim.time(), configuration: c, desired_curvature: sign * kappa, intensity: t, controls: CONFIGURATIONS[c].controls(f0, t, sign) }
     }
+}
+
+/// The pose after `length` cm along an arc of curvature `k` from (pos, heading).
+fn along_arc(pos: glam::DVec2, heading: f64, k: f64, length: f64) -> (glam::DVec2, f64) {
+    let turn = k * length;
+    let chord = if turn.abs() < 1e-9 { length } else { 2.0 * (0.5 * turn).sin() / k };
+    (pos + glam::DVec2::from_angle(heading + 0.5 * turn) * chord, heading + turn)
 }
 
 fn wrap(a: f64) -> f64 {
@@ -560,6 +577,8 @@ pub fn trajectory_csv(points: &[TrajectoryPoint], steering: bool) -> String {
 #[serde(rename_all = "snake_case")]
 pub enum Ending {
     Reached,
+    /// Reached the end, but was more than OFF_COURSE cm off the path on the way.
+    OffCourse,
     /// Crossed the end line farther than GOAL_RADIUS from the goal.
     Missed,
     Fell,
@@ -594,7 +613,10 @@ pub struct SteerReport {
     pub configuration_time: std::collections::BTreeMap<String, f64>,
     /// The COM left the arena (corner course).
     pub left_arena: bool,
+    /// Seconds on the course.
     pub duration: f64,
+    /// Where the course was laid out from: COM x, y (cm) and heading (rad).
+    pub start_pose: [f64; 3],
 }
 
 /// Longest run allowed: 30 s plus four times the path at the cruise speed.
@@ -621,6 +643,7 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
         sim.advance(h);
     }
     let mut pilot = Pilot::new(spec, policy, &sim)?;
+    let start_pose = [sim.state().pos.x, sim.state().pos.y, sim.state().yaw];
     let max_time = match max_time {
         Some(m) if !(m.is_finite() && m > 0.0 && m <= 1e4) => return Err(ParamError::new("max-time", m, "(0, 10000] s".into())),
         Some(m) => m,
@@ -658,6 +681,7 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
     }
     let fell = sim.failure().is_some();
     let ending = match pilot.finished {
+        Some((_, true)) if pilot.path_error_max().is_some_and(|m| m > OFF_COURSE) => Ending::OffCourse,
         Some((_, true)) => Ending::Reached,
         Some((_, false)) => Ending::Missed,
         None if fell => Ending::Fell,
@@ -682,6 +706,7 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
         configuration_time: CONFIGURATIONS.iter().zip(pilot.time_in).filter(|(_, t)| *t > 0.0).map(|(c, t)| (c.id.to_string(), t)).collect(),
         left_arena,
         duration: sim.time() - start,
+        start_pose,
     };
     Ok((report, traj))
 }

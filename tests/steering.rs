@@ -44,12 +44,12 @@ fn turning_map_shows_the_papers_speed_ranking() {
 
 #[test]
 fn speed_dependent_and_best_policies_walk_every_course_without_falling() {
-    for course in ["corner", "circle:10", "eight"] {
+    for course in ["corner", "circle:10", "circle:6", "eight"] {
         for id in ["paper", "best"] {
             let (r, traj) = run_course(&Params::default(), CourseSpec::parse(course).unwrap(), policy(id), None).unwrap();
             assert_eq!(r.ending, Ending::Reached, "{course} {id}: {r:?}");
             assert!(!r.fell && !r.left_arena, "{course} {id}");
-            assert!(r.path_error_max.unwrap() < 11.0 && r.path_error_rms.unwrap() < 5.5, "{course} {id}: {r:?}");
+            assert!(r.path_error_max.unwrap() < 6.0 && r.path_error_rms.unwrap() < 3.0, "{course} {id}: {r:?}");
             assert!(r.time_to_goal.unwrap() > r.path_length / 25.0, "{course} {id}: faster than the fastest walk");
             assert_eq!(traj.last().unwrap().progress, 1.0);
         }
@@ -139,4 +139,17 @@ fn a_push_changes_the_velocity_by_impulse_over_mass_and_a_hard_one_fells() {
     let mut s2 = Simulation::new(&p).unwrap();
     assert_eq!(s2.push(DVec2::new(f64::NAN, 0.0)).unwrap_err().to_string(), "invalid impulse x = NaN: valid range is [-1000, 1000] g cm/s");
     assert!(s2.push(DVec2::new(800.0, 800.0)).unwrap_err().to_string().starts_with("invalid impulse = 1131"));
+}
+
+#[test]
+fn at_low_cruise_speed_the_best_policy_combines_bending_and_lateral_force() {
+    // About 6 cm/s: the paper's choice slows below 5 cm/s to bend; the best configuration keeps
+    // the speed with bending + lateral force (the paper's best combination) and gets there sooner.
+    let at = |id: &str| Policy::new(PolicyKind::parse(id).unwrap(), 200.0, None).unwrap();
+    let (best, _) = run_course(&Params::default(), CourseSpec::Circle { radius: 6.0 }, at("best"), None).unwrap();
+    let (paper, _) = run_course(&Params::default(), CourseSpec::Circle { radius: 6.0 }, at("paper"), None).unwrap();
+    assert_eq!((best.ending, paper.ending), (Ending::Reached, Ending::Reached));
+    assert!(best.configuration_time.keys().all(|k| k == "bending+lateral-force"), "{:?}", best.configuration_time);
+    assert!(paper.configuration_time.contains_key("bending") && paper.min_propulsion < 200.0);
+    assert!(best.time_to_goal.unwrap() < 0.7 * paper.time_to_goal.unwrap());
 }
