@@ -208,7 +208,7 @@ pub fn steer_map(a: &MapArgs) -> i32 {
             return 2;
         }
     };
-    let text = serde_json::to_string(&map).unwrap_or_default() + "\n";
+    let text = map.to_rust_source();
     let code = write_or_report(&a.out, &text);
     if code == 0 {
         for (c, rows) in steer::CONFIGURATIONS.iter().zip(&map.rows) {
@@ -242,7 +242,7 @@ pub fn help_usage() -> String {
     "  quadturn steer --course corner|circle:R|eight[:R]|point:X,Y [--policy P] [--cruise F0]\n\
      \x20                [--adapt-speed yes|no] [--max-time S] [--trajectory FILE.csv] [model options]\n\
      \x20 quadturn sequence --schedule FILE.json [--duration S] [--trajectory FILE.csv] [controls] [model options]\n\
-     \x20 quadturn steer-map --out FILE.json [model options]\n\
+     \x20 quadturn steer-map --out FILE.rs [model options]\n\
      \x20 quadturn steer-report --out DIR\n"
         .to_string()
 }
@@ -256,7 +256,7 @@ pub fn help_text() -> String {
          It prints a JSON report (time to goal, path error, falls) and writes the trajectory as CSV.\n\
          `sequence` applies a JSON schedule of control changes at given times or touchdowns (see\n\
          docs/STEERING.md) from a start at the given controls, and reports each segment.\n\
-         `steer-map` measures the turning map the pilot reads (src/turning_map.json); `steer-report`\n\
+         `steer-map` measures the turning map the pilot reads (as Rust source: src/turning_map.rs); `steer-report`\n\
          runs every policy on every course and writes a table and one SVG per course.\n",
         PolicyKind::NAMES
     )

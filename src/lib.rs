@@ -30,6 +30,7 @@ pub mod steer;
 pub mod steer_report;
 pub mod support;
 pub mod sweep;
+mod turning_map;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

@@ -13,8 +13,8 @@ use crate::metrics::{mean_and_spread, measure_window};
 use crate::params::{spec_by_name, Body, Controls, Group, ParamError, ParamId, Params, TABLE};
 use crate::protocol::{estimated_stride_period, CONTROL_PERIOD};
 use crate::steer::{reference_limb, TrajectoryPoint};
-use serde::Serialize;
-use serde_json::Value;
+use serde::{de, Deserialize, Deserializer, Serialize};
+use std::collections::BTreeMap;
 use std::fmt;
 
 /// A schedule that cannot be used: the message names the step, the field, the value and what
@@ -79,6 +79,112 @@ pub fn check_duration(d: f64) -> Result<(), ParamError> {
         Ok(())
     } else {
         Err(ParamError::new("duration", d, DURATION_RANGE.into()))
+    }
+}
+
+/// A JSON value as any serde format gives it (serde_json natively, a JS object through
+/// serde-wasm-bindgen), so the browser build carries no JSON parser of its own.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Null,
+    Bool(bool),
+    Number(f64),
+    String(String),
+    Array(Vec<Value>),
+    Object(BTreeMap<String, Value>),
+}
+
+impl Value {
+    fn as_f64(&self) -> Option<f64> {
+        match self {
+            Value::Number(x) => Some(*x),
+            _ => None,
+        }
+    }
+    fn as_str(&self) -> Option<&str> {
+        match self {
+            Value::String(s) => Some(s),
+            _ => None,
+        }
+    }
+    fn as_array(&self) -> Option<&Vec<Value>> {
+        match self {
+            Value::Array(a) => Some(a),
+            _ => None,
+        }
+    }
+    fn as_object(&self) -> Option<&BTreeMap<String, Value>> {
+        match self {
+            Value::Object(o) => Some(o),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Value::Null => f.write_str("null"),
+            Value::Bool(b) => write!(f, "{b}"),
+            Value::Number(x) => write!(f, "{x}"),
+            Value::String(s) => write!(f, "\"{s}\""),
+            Value::Array(_) => f.write_str("an array"),
+            Value::Object(_) => f.write_str("an object"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Value {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Value, D::Error> {
+        struct V;
+        impl<'de> de::Visitor<'de> for V {
+            type Value = Value;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a JSON value")
+            }
+            fn visit_unit<E>(self) -> Result<Value, E> {
+                Ok(Value::Null)
+            }
+            fn visit_none<E>(self) -> Result<Value, E> {
+                Ok(Value::Null)
+            }
+            fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Value, D::Error> {
+                Value::deserialize(d)
+            }
+            fn visit_bool<E>(self, b: bool) -> Result<Value, E> {
+                Ok(Value::Bool(b))
+            }
+            fn visit_f64<E>(self, x: f64) -> Result<Value, E> {
+                Ok(Value::Number(x))
+            }
+            fn visit_i64<E>(self, x: i64) -> Result<Value, E> {
+                Ok(Value::Number(x as f64))
+            }
+            fn visit_u64<E>(self, x: u64) -> Result<Value, E> {
+                Ok(Value::Number(x as f64))
+            }
+            fn visit_str<E>(self, s: &str) -> Result<Value, E> {
+                Ok(Value::String(s.to_string()))
+            }
+            fn visit_string<E>(self, s: String) -> Result<Value, E> {
+                Ok(Value::String(s))
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut a: A) -> Result<Value, A::Error> {
+                let mut v = Vec::new();
+                while let Some(x) = a.next_element()? {
+                    v.push(x);
+                }
+                Ok(Value::Array(v))
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, mut a: A) -> Result<Value, A::Error> {
+                let mut m = BTreeMap::new();
+                while let Some((k, x)) = a.next_entry::<String, Value>()? {
+                    m.insert(k, x);
+                }
+                Ok(Value::Object(m))
+            }
+        }
+        d.deserialize_any(V)
     }
 }
 
@@ -148,7 +254,7 @@ fn parse_step(i: usize, v: &Value, body: &Body) -> Result<Step, ScheduleError> {
             })?;
             let (lo, hi) = COUNT_RANGE;
             let c = obj.get("count").ok_or_else(|| ScheduleError(format!("missing {}: the touchdown's number, {lo} to {hi}", at("count"))))?;
-            let count = c.as_u64().filter(|n| (lo as u64..=hi as u64).contains(n)).ok_or_else(|| {
+            let count = c.as_f64().filter(|n| n.fract() == 0.0 && (lo as f64..=hi as f64).contains(n)).ok_or_else(|| {
                 ScheduleError(format!("invalid {} = {c}: valid values are whole numbers {lo} to {hi}", at("count")))
             })? as u32;
             let phase = match obj.get("phase") {

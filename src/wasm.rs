@@ -420,7 +420,7 @@ pub fn configurations() -> Result<JsValue, JsError> {
     to_js(&rows)
 }
 
-/// Example schedules: {id, name, description, start (controls), schedule (the JSON object)}.
+/// Example schedules: {id, name, description, start (controls), schedule (the object)}.
 #[wasm_bindgen(js_name = exampleSchedules)]
 pub fn example_schedules() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
@@ -429,15 +429,21 @@ pub fn example_schedules() -> Result<JsValue, JsError> {
         name: &'static str,
         description: &'static str,
         start: Controls,
-        schedule: serde_json::Value,
+        /// The schedule as JSON text (`JSON.parse` it).
+        text: &'static str,
     }
-    let rows: Result<Vec<Row>, JsError> = schedule::examples()
+    let rows: Vec<Row> = schedule::examples()
         .into_iter()
-        .map(|(id, name, description, json)| {
-            Ok(Row { id, name, description, start: schedule::example_start(id), schedule: serde_json::from_str(json).map_err(js_err)? })
-        })
+        .map(|(id, name, description, json)| Row { id, name, description, start: schedule::example_start(id), text: json })
         .collect();
-    to_js(&rows?)
+    let out = js_sys::Array::new();
+    for r in &rows {
+        let o = to_js(r)?;
+        let parsed = js_sys::JSON::parse(r.text).map_err(|_| js_err(format!("example schedule '{}' is not JSON", r.id)))?;
+        js_sys::Reflect::set(&o, &JsValue::from_str("schedule"), &parsed).map_err(|_| js_err("cannot build the example list"))?;
+        out.push(&o);
+    }
+    Ok(out.into())
 }
 
 /// Largest push impulse (g cm/s).
@@ -780,8 +786,8 @@ impl Simulation {
     /// any goal until it is cleared. Errors name the step, the field, the value and the range.
     #[wasm_bindgen(js_name = setSchedule)]
     pub fn set_schedule(&mut self, schedule: JsValue) -> Result<(), JsError> {
-        let text = js_sys::JSON::stringify(&schedule).map_err(|_| js_err("invalid schedule: not serialisable to JSON"))?;
-        let s = Schedule::from_json(&String::from(text), &self.params.body).map_err(js_err)?;
+        let v: schedule::Value = serde_wasm_bindgen::from_value(schedule).map_err(|e| js_err(format!("invalid schedule: {e}")))?;
+        let s = Schedule::from_value(&v, &self.params.body).map_err(js_err)?;
         self.clear_goal();
         self.runner = Some(Runner::new(s, &self.sim));
         Ok(())
