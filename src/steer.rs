@@ -736,7 +736,7 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
         adapt_speed: policy.adapt_speed,
         ending,
         reached: ending == Ending::Reached,
-        time_to_goal: pilot.finished.filter(|f| f.1).map(|f| f.0 - start),
+        time_to_goal: pilot.finished.filter(|f| f.1).map(|f| micro(f.0 - start)),
         fell,
         failure: sim.failure().map(|f| f.to_string()),
         path_length: pilot.course.length(),
@@ -747,10 +747,16 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
         min_propulsion: min_f0,
         configuration_time: CONFIGURATIONS.iter().zip(pilot.time_in).filter(|(_, t)| *t > 0.0).map(|(c, t)| (c.id.to_string(), t)).collect(),
         left_arena,
-        duration: sim.time() - start,
+        duration: micro(sim.time() - start),
         start_pose,
     };
     Ok((report, traj))
+}
+
+/// Seconds to the microsecond: control ticks add up 0.01 s at a time, and the last digits of
+/// the sum are rounding, not information.
+fn micro(t: f64) -> f64 {
+    (t * 1e6).round() / 1e6
 }
 
 /// Whether p lies inside the convex quadrilateral q (counter-clockwise).
