@@ -51,6 +51,8 @@ pub fn help() -> String {
     let _ = writeln!(s, "                 --axial-shift A[,B,...] [--shard K/N] --out FILE [model options]");
     let _ = writeln!(s, "  quadturn sweep --pair S1+S2 --propulsion A:B:N --t A:B:N --s A:B:N --axial-shift A[,B,...]");
     let _ = writeln!(s, "                 [--shard K/N] --out FILE [model options]");
+    let _ = writeln!(s, "  quadturn sweep --opposed S1+S2 --propulsion A:B:N --t A:B:N --s A:B:N --axial-shift A[,B,...]");
+    let _ = writeln!(s, "                 [--shard K/N] --out FILE [model options]");
     let _ = writeln!(s, "  quadturn merge --out FILE SHARD_FILE...");
     let _ = writeln!(s, "  quadturn figures --out DIR [--grid N]");
     s.push_str(&crate::cli_steer::help_usage());
@@ -64,10 +66,12 @@ pub fn help() -> String {
     let _ = writeln!(s, "`sweep` runs that protocol on every cell of a grid, on every core: A:B:N is N values from A to");
     let _ = writeln!(s, "B inclusive; the intensity is in the strategy's unit (rad, dyn, cm); a pair sets the first");
     let _ = writeln!(s, "strategy to t s Max1 and the second to t (1 - s) Max2 (maxima 2 rad, 500 dyn, 0.99 cm). FILE is");
-    let _ = writeln!(s, "CSV (a header row, then one row per cell), or JSON if it ends in .json.");
+    let _ = writeln!(s, "CSV (a header row, then one row per cell), or JSON if it ends in .json. --opposed sets the second");
+    let _ = writeln!(s, "strategy to -t (1 - s) Max2 instead, against the first (the antagonistic configurations).");
     let _ = writeln!(s, "--shard K/N runs every N-th cell from the K-th; `merge` puts shards back in the sweep's order, equal");
-    let _ = writeln!(s, "to the unsharded file. `figures` regenerates Figs. 5-11 as SVG with their data as CSV (--grid:");
-    let _ = writeln!(s, "cells per side of the heatmaps, default 40, range [4, 100]). Files are written whole or not at all.");
+    let _ = writeln!(s, "to the unsharded file. `figures` regenerates Figs. 5-11 and the antagonistic figure as SVG, with");
+    let _ = writeln!(s, "their data as CSV (--grid: cells per side of the heatmaps, default 40, range [4, 100]). Files");
+    let _ = writeln!(s, "are written whole or not at all.");
     let _ = writeln!(s);
     s.push_str(&crate::cli_steer::help_text());
     let section = |s: &mut String, title: &str, group: Group| {

@@ -32,6 +32,8 @@ pub struct FiguresArgs {
 }
 
 const RANGE_FORM: &str = "A:B:N (N values from A to B inclusive)";
+const PAIR_FORM: &str = "two strategies joined by + (bending+lateral-force)";
+const OPPOSED_FORM: &str = "two different strategies joined by + (lateral-force+lateral-shift: the first at +t s Max1, the second at -t (1 - s) Max2)";
 
 fn usage(msg: String) -> UsageError {
     UsageError(msg)
@@ -46,12 +48,13 @@ fn range(name: &str, text: &str) -> Result<Vec<f64>, UsageError> {
 }
 
 pub fn parse_sweep(args: &[String]) -> Result<crate::cli::Command, UsageError> {
-    let value_opts = ["strategy", "pair", "propulsion", "intensity", "t", "s", "axial-shift", "shard", "out"];
+    let value_opts = ["strategy", "pair", "opposed", "propulsion", "intensity", "t", "s", "axial-shift", "shard", "out"];
     let known = |name: &str| {
         if value_opts.contains(&name) {
             Some(crate::cli::Arg::Value(match name {
                 "strategy" => "bending | lateral-force | lateral-shift".into(),
-                "pair" => "two strategies joined by + (bending+lateral-force)".into(),
+                "pair" => PAIR_FORM.into(),
+                "opposed" => OPPOSED_FORM.into(),
                 "axial-shift" => "A[,B,...] cm".into(),
                 "shard" => "K/N with 1 <= K <= N".into(),
                 "out" => "a file path (.csv, or .json for JSON)".into(),
@@ -72,32 +75,35 @@ pub fn parse_sweep(args: &[String]) -> Result<crate::cli::Command, UsageError> {
             crate::cli::apply_model_option(&mut base, name, value.as_deref().unwrap_or(""))?;
         }
     }
-    let kind = match (get("strategy"), get("pair")) {
-        (Some(s), None) => Kind::Single(strategy("strategy", &s)?),
-        (None, Some(p)) => {
-            let (a, b) = p.split_once('+').ok_or_else(|| usage(format!("invalid pair = '{p}': valid form is two strategies joined by + (bending+lateral-force)")))?;
-            let (a, b) = (strategy("pair", a)?, strategy("pair", b)?);
-            if a == b {
-                return Err(usage(format!("invalid pair = '{p}': the two strategies must differ")));
-            }
-            Kind::Pair(a, b)
+    let two = |name: &str, form: &str| -> Result<Option<(Strategy, Strategy)>, UsageError> {
+        let Some(p) = get(name) else { return Ok(None) };
+        let (a, b) = p.split_once('+').ok_or_else(|| usage(format!("invalid {name} = '{p}': valid form is {form}")))?;
+        let (a, b) = (strategy(name, a)?, strategy(name, b)?);
+        if a == b {
+            return Err(usage(format!("invalid {name} = '{p}': the two strategies must differ")));
         }
-        (Some(_), Some(_)) => return Err(usage("give --strategy or --pair, not both".into())),
-        (None, None) => return Err(usage("missing --strategy or --pair: valid values are bending, lateral-force, lateral-shift, or a pair such as bending+lateral-force".into())),
+        Ok(Some((a, b)))
+    };
+    let kind = match (get("strategy"), two("pair", PAIR_FORM)?, two("opposed", OPPOSED_FORM)?) {
+        (Some(s), None, None) => Kind::Single(strategy("strategy", &s)?),
+        (None, Some((a, b)), None) => Kind::Pair(a, b),
+        (None, None, Some((a, b))) => Kind::Opposed(a, b),
+        (None, None, None) => return Err(usage("missing --strategy, --pair or --opposed: valid values are bending, lateral-force, lateral-shift, or two joined by + such as bending+lateral-force".into())),
+        _ => return Err(usage("give one of --strategy, --pair and --opposed, not several".into())),
     };
     let propulsion = range("propulsion", &need("propulsion", RANGE_FORM)?)?;
     let (intensity, s) = match kind {
         Kind::Single(_) => {
             for n in ["t", "s"] {
                 if get(n).is_some() {
-                    return Err(usage(format!("--{n} is for --pair sweeps; a --strategy sweep takes --intensity")));
+                    return Err(usage(format!("--{n} is for --pair and --opposed sweeps; a --strategy sweep takes --intensity")));
                 }
             }
             (range("intensity", &need("intensity", RANGE_FORM)?)?, vec![])
         }
-        Kind::Pair(..) => {
+        Kind::Pair(..) | Kind::Opposed(..) => {
             if get("intensity").is_some() {
-                return Err(usage("--intensity is for --strategy sweeps; a --pair sweep takes --t and --s".into()));
+                return Err(usage("--intensity is for --strategy sweeps; a --pair or --opposed sweep takes --t and --s".into()));
             }
             (range("t", &need("t", RANGE_FORM)?)?, range("s", &need("s", RANGE_FORM)?)?)
         }
@@ -222,13 +228,14 @@ pub fn sweep(a: &SweepArgs) -> i32 {
     let cells = a.spec.cells();
     let total = cells.iter().filter(|c| sweep::in_shard(c.index, a.shard)).count();
     let shard = a.shard.map_or(String::new(), |(k, n)| format!(" (shard {k}/{n})"));
+    let two = a.spec.kind.two().is_some();
     eprintln!(
         "quadturn sweep: {}, {} propulsion x {} {} x {}{} axial shift = {} cells{shard} on {} threads -> {}",
         a.spec.kind.label(),
         a.spec.propulsion.len(),
         a.spec.intensity.len(),
-        if matches!(a.spec.kind, Kind::Pair(..)) { "t" } else { "intensity" },
-        if matches!(a.spec.kind, Kind::Pair(..)) { format!("{} s x ", a.spec.s.len()) } else { String::new() },
+        if two { "t" } else { "intensity" },
+        if two { format!("{} s x ", a.spec.s.len()) } else { String::new() },
         a.spec.axial_shift.len(),
         total,
         rayon::current_num_threads(),

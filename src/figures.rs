@@ -1,5 +1,6 @@
-//! `quadturn figures`: the paper's Figures 5-11 regenerated from sweeps, as SVG (plotters) with
-//! the data behind each as CSV, and an index with captions that say what was run.
+//! `quadturn figures`: the paper's Figures 5-11 regenerated from sweeps, and one figure of its
+//! future work (lateral force against lateral shift), as SVG (plotters) with the data behind
+//! each as CSV, and an index with captions that say what was run.
 
 use crate::cli_sweep::{write_atomic, Progress};
 use crate::geometry::Limb;
@@ -23,6 +24,14 @@ pub const AXIAL_SHIFTS: [f64; 8] = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.5];
 pub const FIG7_AXIAL: [f64; 3] = [1.0, 1.0, 0.4];
 /// Width of the speed bins of Figs. 6, 8 and 9 (cm/s).
 pub const BIN: f64 = 2.0;
+/// The antagonistic configuration drawn (the paper's future work): the medium-speed strategy
+/// toward the left against the high-speed one toward the right, so that which one wins can
+/// depend on speed.
+pub const OPPOSED: (Strategy, Strategy) = (Strategy::LateralForce, Strategy::LateralShift);
+/// Its values of t, one panel each, and its axial shift (cm): 1 cm, where lateral force works
+/// best and the page starts.
+pub const OPPOSED_T: [f64; 3] = [0.25, 0.5, 1.0];
+pub const OPPOSED_AXIAL: f64 = 1.0;
 const PAIRS: [(Strategy, Strategy); 3] = [
     (Strategy::Bending, Strategy::LateralForce),
     (Strategy::Bending, Strategy::LateralShift),
@@ -93,6 +102,77 @@ fn viridis(x: f64) -> RGBColor {
     ViridisRGB::get_color(x.clamp(0.0, 1.0))
 }
 
+/// ColorBrewer's RdBu (11 classes), from -1 (blue: right turns) through white (0) to +1 (red:
+/// left turns); www/js/colormap.js has the same stops, so the page and the SVG agree.
+pub const DIVERGING: [(u8, u8, u8); 11] = [
+    (5, 48, 97),
+    (33, 102, 172),
+    (67, 147, 195),
+    (146, 197, 222),
+    (209, 229, 240),
+    (247, 247, 247),
+    (253, 219, 199),
+    (244, 165, 130),
+    (214, 96, 77),
+    (178, 24, 43),
+    (103, 0, 31),
+];
+
+/// The diverging colour at x in [-1, 1] (clamped), interpolated linearly between the stops.
+fn diverging(x: f64) -> RGBColor {
+    let f = (x.clamp(-1.0, 1.0) + 1.0) / 2.0 * (DIVERGING.len() - 1) as f64;
+    let i = (f.floor() as usize).min(DIVERGING.len() - 2);
+    let w = f - i as f64;
+    let (a, b) = (DIVERGING[i], DIVERGING[i + 1]);
+    let mix = |p: u8, q: u8| (p as f64 + (q as f64 - p as f64) * w).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// How a heatmap colours curvature: viridis from 0 to a maximum where every turn is a left
+/// turn (the paper's figures), or diverging around 0 up to a limit on either side where the
+/// net turn can go either way (antagonistic configurations).
+#[derive(Clone, Copy)]
+enum Scale {
+    Sequential(f64),
+    Diverging(f64),
+}
+
+impl Scale {
+    fn range(self) -> (f64, f64) {
+        match self {
+            Scale::Sequential(k) => (0.0, k),
+            Scale::Diverging(k) => (-k, k),
+        }
+    }
+    fn colour(self, k: f64) -> RGBColor {
+        match self {
+            Scale::Sequential(m) => viridis(k / m),
+            Scale::Diverging(m) => diverging(k / m),
+        }
+    }
+    /// The colour at a fraction of the bar, bottom (0) to top (1).
+    fn bar(self, f: f64) -> RGBColor {
+        match self {
+            Scale::Sequential(_) => viridis(f),
+            Scale::Diverging(_) => diverging(2.0 * f - 1.0),
+        }
+    }
+    /// The mark of stable but unsteady cells: white stands out on viridis, not on the
+    /// diverging map's white centre.
+    fn unsteady(self) -> RGBColor {
+        match self {
+            Scale::Sequential(_) => WHITE,
+            Scale::Diverging(_) => BLACK,
+        }
+    }
+    fn desc(self) -> &'static str {
+        match self {
+            Scale::Sequential(_) => "curvature (1/cm)",
+            Scale::Diverging(_) => "curvature (1/cm): + left, - right",
+        }
+    }
+}
+
 /// Draw a figure of `rows` x `cols` panels with a title and a caption.
 type PanelFn<'f> = dyn FnMut(usize, &Area) -> Res<()> + 'f;
 
@@ -115,9 +195,17 @@ fn panel_letter(i: usize) -> char {
     (b'A' + i as u8) as char
 }
 
-/// A heatmap of curvature over (speed, intensity) with unstable cells hatched grey, and a
-/// colour bar on the right. `y` maps a cell to its intensity.
-fn heatmap(area: &Area, title: &str, y_desc: &str, cells: &[CellResult], y_max: f64, k_max: f64, y: &dyn Fn(&CellResult) -> f64) -> Res<()> {
+/// A heatmap's y axis: its description, its largest value, and where a cell sits on it.
+struct YAxis<'a> {
+    desc: &'a str,
+    max: f64,
+    of: &'a dyn Fn(&CellResult) -> f64,
+}
+
+/// A heatmap of curvature over (speed, y) with unstable cells hatched grey, and a colour bar on
+/// the right; `lines` are drawn over the cells in black, as (speed, y) points.
+fn heatmap(area: &Area, title: &str, cells: &[CellResult], axis: YAxis, scale: Scale, lines: &[Curve]) -> Res<()> {
+    let YAxis { desc: y_desc, max: y_max, of: y } = axis;
     let (w, _) = area.dim_in_pixel();
     let (plot, bar) = area.split_horizontally(w - 90);
     let xs: Vec<f64> = dedup(cells.iter().map(|c| c.cell.controls.propulsion));
@@ -147,16 +235,16 @@ fn heatmap(area: &Area, title: &str, y_desc: &str, cells: &[CellResult], y_max: 
             let (cx, cy) = (c.cell.controls.propulsion * SPEED_PER_DYN, y(c));
             let corners = [(cx - dx / 2.0, cy - dy / 2.0), (cx + dx / 2.0, cy + dy / 2.0)];
             let colour = match (c.stable, c.curvature) {
-                (true, Some(k)) => viridis(k / k_max),
+                (true, Some(k)) => scale.colour(k),
                 _ => grey,
             };
             Rectangle::new(corners, colour.filled())
         }))
         .map_err(e)?;
-    // Stable but irregular cells (not steady) get a white dot: they count in no envelope.
+    // Stable but irregular cells (not steady) get a dot: they count in no envelope.
     chart
         .draw_series(cells.iter().filter(|c| c.stable && c.steady_curvature().is_none()).map(|c| {
-            Circle::new((c.cell.controls.propulsion * SPEED_PER_DYN, y(c)), 2, WHITE.filled())
+            Circle::new((c.cell.controls.propulsion * SPEED_PER_DYN, y(c)), 2, scale.unsteady().filled())
         }))
         .map_err(e)?;
     // Hatch the unstable cells so they stay distinct in grey-scale and on a projector.
@@ -166,29 +254,34 @@ fn heatmap(area: &Area, title: &str, y_desc: &str, cells: &[CellResult], y_max: 
             PathElement::new(vec![(cx - dx / 2.0, cy - dy / 2.0), (cx + dx / 2.0, cy + dy / 2.0)], RGBColor(150, 150, 150).stroke_width(1))
         }))
         .map_err(e)?;
-    colour_bar(&bar, k_max)
+    for line in lines {
+        chart.draw_series(LineSeries::new(line.iter().copied(), BLACK.stroke_width(2))).map_err(e)?;
+        chart.draw_series(line.iter().map(|p| Circle::new(*p, 3, BLACK.filled()))).map_err(e)?;
+    }
+    colour_bar(&bar, scale)
 }
 
-fn colour_bar(area: &Area, k_max: f64) -> Res<()> {
+fn colour_bar(area: &Area, scale: Scale) -> Res<()> {
+    let (lo, hi) = scale.range();
     let mut chart = ChartBuilder::on(area)
         .margin_top(40)
         .margin_bottom(56)
         .margin_right(8)
         .y_label_area_size(0)
         .right_y_label_area_size(52)
-        .build_cartesian_2d(0.0..1.0, 0.0..k_max)
+        .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(e)?
-        .set_secondary_coord(0.0..1.0, 0.0..k_max);
+        .set_secondary_coord(0.0..1.0, lo..hi);
     let n = 64;
     chart
         .draw_series((0..n).map(|i| {
-            let (a, b) = (k_max * i as f64 / n as f64, k_max * (i + 1) as f64 / n as f64);
-            Rectangle::new([(0.0, a), (1.0, b)], viridis((i as f64 + 0.5) / n as f64).filled())
+            let (a, b) = (lo + (hi - lo) * i as f64 / n as f64, lo + (hi - lo) * (i + 1) as f64 / n as f64);
+            Rectangle::new([(0.0, a), (1.0, b)], scale.bar((i as f64 + 0.5) / n as f64).filled())
         }))
         .map_err(e)?;
     chart
         .configure_secondary_axes()
-        .y_desc("curvature (1/cm)")
+        .y_desc(scale.desc())
         .label_style(("sans-serif", 13))
         .axis_desc_style(("sans-serif", 14))
         .draw()
@@ -260,6 +353,78 @@ fn k_max(sets: &[&[CellResult]]) -> f64 {
     if m > 0.0 { (m * 20.0).ceil() / 20.0 } else { 0.05 }
 }
 
+/// Where the net turn changes sign along s at one t, for each propulsion: s interpolated
+/// linearly between neighbouring steady cells on either side of zero (a curvature of exactly 0
+/// counts as a left turn), as (propulsion, s) in propulsion order.
+pub fn sign_changes(cells: &[CellResult], t: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for f0 in dedup(cells.iter().map(|c| c.cell.controls.propulsion)) {
+        let mut column: Vec<(f64, Option<f64>)> = cells
+            .iter()
+            .filter(|c| c.cell.intensity == t && c.cell.controls.propulsion == f0)
+            .filter_map(|c| Some((c.cell.s?, c.steady_curvature())))
+            .collect();
+        column.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for w in column.windows(2) {
+            if let ((s0, Some(k0)), (s1, Some(k1))) = (w[0], w[1]) {
+                if (k0 < 0.0) != (k1 < 0.0) {
+                    out.push((f0, s0 + (s1 - s0) * k0 / (k0 - k1)));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The sign changes as lines over (speed, s) across the grid's `propulsion` columns: columns
+/// with one crossing each are joined; a column with none (its cells fell, or all turn one way)
+/// breaks the line; one with several gives separate points.
+fn sign_change_lines(changes: &[(f64, f64)], propulsion: &[f64]) -> Vec<Curve> {
+    let mut lines = Vec::new();
+    let mut current: Curve = Vec::new();
+    for &f0 in propulsion {
+        let here: Curve = changes.iter().filter(|c| c.0 == f0).map(|c| (c.0 * SPEED_PER_DYN, c.1)).collect();
+        if here.len() == 1 {
+            current.push(here[0]);
+            continue;
+        }
+        if !current.is_empty() {
+            lines.push(std::mem::take(&mut current));
+        }
+        lines.extend(here.into_iter().map(|p| vec![p]));
+    }
+    if !current.is_empty() {
+        lines.push(current);
+    }
+    lines
+}
+
+/// The sign change at the grid's columns nearest to a few speeds, as text: "s = 0.19 at
+/// 5.0 cm/s, ..." (a column with no single crossing is left out).
+fn sign_change_summary(changes: &[(f64, f64)], propulsion: &[f64]) -> String {
+    let mut columns: Vec<f64> = Vec::new();
+    for v in [5.0, 10.0, 20.0, 30.0, 40.0] {
+        let nearest = propulsion.iter().copied().min_by(|a, b| (a * SPEED_PER_DYN - v).abs().total_cmp(&(b * SPEED_PER_DYN - v).abs()));
+        if let Some(f0) = nearest.filter(|f0| !columns.contains(f0)) {
+            columns.push(f0);
+        }
+    }
+    let parts: Vec<String> = columns
+        .iter()
+        .filter_map(|&f0| match changes.iter().filter(|c| c.0 == f0).collect::<Vec<_>>()[..] {
+            [one] => Some(format!("s = {:.2} at {:.1} cm/s", one.1, f0 * SPEED_PER_DYN)),
+            _ => None,
+        })
+        .collect();
+    if parts.is_empty() { "no single sign change at these speeds".into() } else { parts.join(", ") }
+}
+
+/// The diverging scale's limit: the largest |curvature| of a stable cell, rounded up to 0.05.
+fn k_limit(cells: &[CellResult]) -> f64 {
+    let m = cells.iter().filter(|c| c.stable).filter_map(|c| c.curvature).fold(0.0, |m: f64, k| m.max(k.abs()));
+    if m > 0.0 { (m * 20.0).ceil() / 20.0 } else { 0.05 }
+}
+
 fn envelope_csv(rows: &[(String, String, Curve)], header: &str) -> String {
     let mut s = format!("{header},speed_bin_centre,max_curvature\n");
     for (a, b, pts) in rows {
@@ -303,7 +468,8 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         figure(&svg(&format!("fig{fig}.svg")), 560, title, &caption, (1, 3), &mut |i, area| {
             let s = Strategy::ALL[i];
             let t = format!("{}  {} (axial shift {} cm)", panel_letter(i), s.title(), axial[i]);
-            heatmap(area, &t, &format!("{} ({})", s.name(), s.unit()), &sets[i], s.max(), km, &|c| c.cell.intensity)
+            let axis = YAxis { desc: &format!("{} ({})", s.name(), s.unit()), max: s.max(), of: &|c| c.cell.intensity };
+            heatmap(area, &t, &sets[i], axis, Scale::Sequential(km), &[])
         })?;
         let _ = writeln!(index, "## Fig. {fig}\n\n![Fig. {fig}](fig{fig}.svg)\n\n{}\n\nData: {}.\n", caption.replace('\n', " "), Strategy::ALL.map(|s| format!("fig{fig}_{}.csv", s.name())).join(", "));
         timings.push((format!("Fig. {fig}"), tf.elapsed().as_secs_f64()));
@@ -555,8 +721,119 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     let _ = writeln!(index, "## Fig. 11\n\n![Fig. 11](fig11.svg)\n\n{}\n\nData: fig11.csv.\n", cap11.replace('\n', " "));
     timings.push(("Figs. 10 and 11".to_string(), tf.elapsed().as_secs_f64()));
 
+    // Antagonistic configurations (future work in the paper): lateral force toward the left
+    // against lateral shift toward the right, over speed and s, one panel per t.
+    let tf = Instant::now();
+    let (p, q) = OPPOSED;
+    let spec = SweepSpec {
+        kind: Kind::Opposed(p, q),
+        propulsion: linspace(PROPULSION.0, PROPULSION.1, grid),
+        intensity: OPPOSED_T.to_vec(),
+        s: linspace(0.0, 1.0, half + 1),
+        axial_shift: vec![OPPOSED_AXIAL],
+        base: Params::default(),
+    };
+    let opposed = run(&spec, &format!("Antagonistic {}", spec.kind.label()))?;
+    write("antagonistic.csv", &sweep::to_csv(&opposed))?;
+    let mut csv_sign = String::from("t,propulsion,straight_walking_speed,s_sign_change\n");
+    let mut zero_lines = Vec::new();
+    let mut summary = Vec::new();
+    for &t in &OPPOSED_T {
+        let changes = sign_changes(&opposed, t);
+        for (f0, s0) in &changes {
+            let _ = writeln!(csv_sign, "{t},{f0},{},{s0}", f0 * SPEED_PER_DYN);
+        }
+        zero_lines.push(sign_change_lines(&changes, &spec.propulsion));
+        summary.push(format!("t = {t}: {}", sign_change_summary(&changes, &spec.propulsion)));
+    }
+    write("antagonistic_sign_change.csv", &csv_sign)?;
+    let by_t: Vec<Vec<CellResult>> = OPPOSED_T.iter().map(|&t| opposed.iter().filter(|c| c.cell.intensity == t).cloned().collect()).collect();
+    let scale = Scale::Diverging(k_limit(&opposed));
+    let stable: Vec<String> = by_t.iter().map(|v| v.iter().filter(|c| c.stable).count().to_string()).collect();
+    let cap_opposed = format!(
+        "Signed curvature (red: left, the lateral force's side; blue: right, the lateral shift's side) of lateral force +t s {} dyn against lateral shift -t (1 - s) {} cm; axial shift {OPPOSED_AXIAL} cm.\n\
+         Black: where the net turn changes sign. {grid} propulsions x {} values of s per panel; grey hatched: unstable; black dot: stable, not steady; stable cells {} of {} each.",
+        p.max(),
+        q.max(),
+        spec.s.len(),
+        stable.join(" / "),
+        grid * spec.s.len()
+    );
+    figure(&svg("antagonistic.svg"), 560, "Antagonistic configurations (not in the paper): lateral force against lateral shift", &cap_opposed, (1, 3), &mut |i, area| {
+        let t = OPPOSED_T[i];
+        let title = format!("{}  t = {t}: s = 1 is {} dyn left, s = 0 is {} cm right", panel_letter(i), t * p.max(), t * q.max());
+        // Every cell of an opposed sweep has its s: a NaN would only mark a bug, off the chart.
+        let axis = YAxis { desc: "s (1: lateral force only, 0: lateral shift only)", max: 1.0, of: &|c| c.cell.s.unwrap_or(f64::NAN) };
+        heatmap(area, &title, &by_t[i], axis, scale, &zero_lines[i])
+    })?;
+    let _ = writeln!(
+        index,
+        "## Antagonistic configurations\n\n![Antagonistic configurations](antagonistic.svg)\n\n{}\n\nWhere the net turn changes sign (straight-walking speed of the column): {}.\n\nData: antagonistic.csv (every cell; intensity is t), antagonistic_sign_change.csv (the black lines).\n",
+        cap_opposed.replace('\n', " "),
+        summary.join("; ")
+    );
+    timings.push(("antagonistic".to_string(), tf.elapsed().as_secs_f64()));
+
     let total = t0.elapsed().as_secs_f64();
     let _ = writeln!(index, "## Run\n\n{grid} x {grid} heatmaps; {} threads; {total:.1} s in all ({}).", rayon::current_num_threads(), timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", "));
     write("README.md", &index)?;
     Ok(format!("quadturn figures: wrote {} in {total:.1} s ({})", out.display(), timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", ")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::Cell;
+
+    fn cell(f0: f64, s: f64, t: f64, k: Option<f64>) -> CellResult {
+        CellResult {
+            cell: Cell { index: 0, controls: Controls { propulsion: f0, ..Controls::default() }, intensity: t, s: Some(s) },
+            stable: k.is_some(),
+            failure: None,
+            failure_time: None,
+            speed: k.map(|_| f0 * SPEED_PER_DYN),
+            straight_speed: None,
+            curvature: k,
+            curvature_spread: k.map(|_| 0.0),
+            stride_frequency: None,
+            duty_factors: [None; 4],
+            duty_ratio_fore: None,
+            duty_ratio_hind: None,
+        }
+    }
+
+    #[test]
+    fn the_sign_change_is_interpolated_between_steady_neighbours_only() {
+        let cells = vec![
+            // 100 dyn: -0.03 at s = 0.25, +0.01 at s = 0.5: zero three quarters of the way.
+            cell(100.0, 0.0, 0.5, Some(-0.06)),
+            cell(100.0, 0.25, 0.5, Some(-0.03)),
+            cell(100.0, 0.5, 0.5, Some(0.01)),
+            // 200 dyn: the cell between the two signs fell, so nothing is claimed there.
+            cell(200.0, 0.0, 0.5, Some(-0.06)),
+            cell(200.0, 0.25, 0.5, None),
+            cell(200.0, 0.5, 0.5, Some(0.01)),
+            // 300 dyn: every cell turns right.
+            cell(300.0, 0.0, 0.5, Some(-0.06)),
+            cell(300.0, 0.5, 0.5, Some(-0.01)),
+            // Another t, which is not asked for.
+            cell(100.0, 0.0, 1.0, Some(0.02)),
+            cell(100.0, 0.5, 1.0, Some(-0.02)),
+        ];
+        assert_eq!(sign_changes(&cells, 0.5), vec![(100.0, 0.4375)]);
+        assert_eq!(sign_changes(&cells, 1.0), vec![(100.0, 0.25)]);
+        // The 200 and 300 dyn columns have no crossing: the line ends at 100 dyn.
+        let lines = sign_change_lines(&[(100.0, 0.4375), (400.0, 0.5), (500.0, 0.55)], &[100.0, 200.0, 300.0, 400.0, 500.0]);
+        assert_eq!(lines, vec![vec![(100.0 * SPEED_PER_DYN, 0.4375)], vec![(400.0 * SPEED_PER_DYN, 0.5), (500.0 * SPEED_PER_DYN, 0.55)]]);
+    }
+
+    #[test]
+    fn the_diverging_scale_is_white_at_zero_and_mirrors_its_ends() {
+        let s = Scale::Diverging(0.2);
+        assert_eq!(s.colour(0.0), RGBColor(247, 247, 247));
+        assert_eq!((s.colour(0.2), s.colour(-0.2)), (RGBColor(103, 0, 31), RGBColor(5, 48, 97)));
+        assert_eq!(s.colour(1.0), s.colour(0.2), "beyond the limit the end colour");
+        assert_eq!(s.bar(0.5), s.colour(0.0));
+        assert_eq!(s.range(), (-0.2, 0.2));
+    }
 }

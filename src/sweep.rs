@@ -1,8 +1,10 @@
 //! Parameter sweeps: grids over propulsion x strategy intensity (x axial shift) for one
 //! strategy, or over the paper's pairwise parameterisation (magnitudes t s Max1 and
-//! t (1 - s) Max2) for two. Each cell is one run of the protocol; cells that share propulsion
-//! and axial shift share their warm-up, which is identical for them (the asymmetry is still
-//! zero), so a cell's result is bit for bit what `protocol::run` gives alone.
+//! t (1 - s) Max2) for two, with the same signs (Fig. 9) or opposite ones (the antagonistic
+//! configurations the paper leaves to future work). Each cell is one run of the protocol;
+//! cells that share propulsion and axial shift share their warm-up, which is identical for
+//! them (the asymmetry is still zero), so a cell's result is bit for bit what `protocol::run`
+//! gives alone.
 
 use crate::dynamics::FailureReason;
 use crate::params::{spec, Controls, ParamError, ParamId, Params};
@@ -75,6 +77,10 @@ pub enum Kind {
     Single(Strategy),
     /// Two strategies at t s Max1 and t (1 - s) Max2.
     Pair(Strategy, Strategy),
+    /// Two strategies against each other: the first at +t s Max1 (toward the left), the second
+    /// at -t (1 - s) Max2 (toward the right). The net turn, and so the measured curvature, can
+    /// have either sign.
+    Opposed(Strategy, Strategy),
 }
 
 impl Kind {
@@ -82,6 +88,15 @@ impl Kind {
         match self {
             Kind::Single(s) => s.name().to_string(),
             Kind::Pair(a, b) => format!("{}+{}", a.name(), b.name()),
+            Kind::Opposed(a, b) => format!("{}-vs-{}", a.name(), b.name()),
+        }
+    }
+
+    /// The two strategies of a pair or an opposed pair.
+    pub fn two(&self) -> Option<(Strategy, Strategy)> {
+        match *self {
+            Kind::Single(_) => None,
+            Kind::Pair(a, b) | Kind::Opposed(a, b) => Some((a, b)),
         }
     }
 }
@@ -92,9 +107,9 @@ pub struct SweepSpec {
     pub kind: Kind,
     /// Propulsion values (dyn).
     pub propulsion: Vec<f64>,
-    /// Single: intensities in the strategy's unit. Pair: values of t in [0, 1].
+    /// Single: intensities in the strategy's unit. Pair and opposed: values of t in [0, 1].
     pub intensity: Vec<f64>,
-    /// Pair only: relative weights s in [0, 1] (ignored for a single strategy).
+    /// Pair and opposed only: relative weights s in [0, 1] (ignored for a single strategy).
     pub s: Vec<f64>,
     /// Axial shifts (cm).
     pub axial_shift: Vec<f64>,
@@ -108,9 +123,9 @@ pub struct Cell {
     /// Position in the sweep's stable order.
     pub index: usize,
     pub controls: Controls,
-    /// The swept intensity (single) or t (pair).
+    /// The swept intensity (single) or t (pair, opposed).
     pub intensity: f64,
-    /// Pair only: the relative weight s.
+    /// Pair and opposed only: the relative weight s.
     pub s: Option<f64>,
 }
 
@@ -192,7 +207,7 @@ impl SweepSpec {
     pub fn cells(&self) -> Vec<Cell> {
         let weights: Vec<Option<f64>> = match self.kind {
             Kind::Single(_) => vec![None],
-            Kind::Pair(..) => self.s.iter().map(|&s| Some(s)).collect(),
+            Kind::Pair(..) | Kind::Opposed(..) => self.s.iter().map(|&s| Some(s)).collect(),
         };
         let mut out = Vec::new();
         for &a in &self.axial_shift {
@@ -206,7 +221,13 @@ impl SweepSpec {
                                 p.apply(&mut c, x * s * p.max());
                                 q.apply(&mut c, x * (1.0 - s) * q.max());
                             }
-                            (Kind::Pair(..), None) => {}
+                            (Kind::Opposed(p, q), Some(s)) => {
+                                p.apply(&mut c, x * s * p.max());
+                                // + 0.0 turns the -0 of s = 1 or t = 0 into 0: a CSV row
+                                // must not say "-0", which reads as a right turn.
+                                q.apply(&mut c, -(x * (1.0 - s) * q.max()) + 0.0);
+                            }
+                            (Kind::Pair(..) | Kind::Opposed(..), None) => {}
                         }
                         out.push(Cell { index: out.len(), controls: c, intensity: x, s: w });
                     }
@@ -218,9 +239,10 @@ impl SweepSpec {
 
     /// Check every cell's parameters before running any.
     pub fn validate(&self) -> Result<(), ParamError> {
-        if let Kind::Pair(p, q) = self.kind {
+        if let Some((p, q)) = self.kind.two() {
             if p == q {
-                return Err(ParamError::new("pair", f64::NAN, "two different strategies".into()));
+                let name = if matches!(self.kind, Kind::Opposed(..)) { "opposed" } else { "pair" };
+                return Err(ParamError::new(name, f64::NAN, "two different strategies".into()));
             }
             for &t in &self.intensity {
                 check_unit("t", t)?;
@@ -418,5 +440,84 @@ mod tests {
             assert_eq!(r, &CellResult::new(*c, &alone));
         }
         assert!(group[2].curvature.unwrap() > group[1].curvature.unwrap());
+    }
+
+    #[test]
+    fn opposed_cells_give_the_second_strategy_the_negative_sign() {
+        let s = spec(Kind::Opposed(Strategy::LateralForce, Strategy::LateralShift));
+        assert_eq!(s.kind.label(), "lateral-force-vs-lateral-shift");
+        let cells = s.cells();
+        assert_eq!(cells.len(), 2 * 3 * 3);
+        let at = |s: f64, t: f64| cells.iter().find(|c| c.s == Some(s) && c.intensity == t).unwrap().controls;
+        let c = at(0.5, 1.0);
+        assert_eq!((c.lateral_force, c.lateral_shift), (250.0, -0.495));
+        assert_eq!(c.turn_sign(), 1.0);
+        let c = at(0.0, 1.0);
+        assert_eq!((c.lateral_force, c.lateral_shift), (0.0, -0.99));
+        assert_eq!(c.turn_sign(), -1.0);
+        // No negative zero: it would print as "-0" in the CSV.
+        for c in [at(1.0, 1.0), at(0.5, 0.0)] {
+            assert!(c.lateral_shift == 0.0 && c.lateral_shift.is_sign_positive(), "{c:?}");
+        }
+        assert!(s.validate().is_ok());
+        let same = SweepSpec { kind: Kind::Opposed(Strategy::Bending, Strategy::Bending), ..s.clone() };
+        assert_eq!(same.validate().unwrap_err().name, "opposed");
+        let bad_t = SweepSpec { intensity: vec![0.0, 1.5], ..s.clone() };
+        assert_eq!(bad_t.validate().unwrap_err().to_string(), "invalid t = 1.5: valid range is [0, 1]");
+        let bad_s = SweepSpec { s: vec![-0.5], ..s };
+        assert_eq!(bad_s.validate().unwrap_err().to_string(), "invalid s = -0.5: valid range is [0, 1]");
+    }
+
+    #[test]
+    fn an_opposed_group_of_either_turn_sign_gives_what_each_run_gives_alone() {
+        // t = 0.5 at 850 dyn: s = 0 is lateral shift alone toward the right (the right-turn
+        // stagger and RF as the reference), so one group needs both warm-ups; s = 1 is lateral
+        // force alone toward the left. At s = 0.3 (75 dyn against 0.35 cm) the shift wins: the
+        // controls' turn sign (from the lateral force) is left, the turn itself is right.
+        let s = SweepSpec {
+            propulsion: vec![850.0],
+            intensity: vec![0.5],
+            s: vec![0.0, 0.3, 1.0],
+            ..spec(Kind::Opposed(Strategy::LateralForce, Strategy::LateralShift))
+        };
+        let cells = s.cells();
+        let group = run_group(&s.base, &cells).unwrap();
+        for (c, r) in cells.iter().zip(&group) {
+            let p = Params { controls: c.controls, ..s.base };
+            let alone = protocol::run(&p, &Protocol::for_params(&p)).unwrap();
+            assert_eq!(r, &CellResult::new(*c, &alone), "{:?}", c.controls);
+        }
+        let k: Vec<f64> = group.iter().map(|r| r.steady_curvature().expect("a steady turn")).collect();
+        assert!(k[0] < k[1] && k[1] < 0.0 && k[2] > 0.0, "{k:?}");
+        assert_eq!((cells[0].controls.turn_sign(), cells[1].controls.turn_sign()), (-1.0, 1.0));
+        // s = 0 is the exact mirror image of lateral shift alone toward the left.
+        let left = Controls { lateral_shift: -cells[0].controls.lateral_shift, ..cells[0].controls };
+        let p = Params { controls: left, ..s.base };
+        let mirror = protocol::run(&p, &Protocol::for_params(&p)).unwrap();
+        assert_eq!(group[0].curvature.map(|k| -k), mirror.curvature);
+        assert_eq!((group[0].duty_ratio_fore, group[0].duty_ratio_hind), (mirror.duty_ratio_fore, mirror.duty_ratio_hind));
+    }
+
+    #[test]
+    fn a_right_turn_is_as_steady_as_its_mirror_image() {
+        let cell = Cell { index: 0, controls: Controls::default(), intensity: 0.0, s: None };
+        let with = |k: f64, sd: f64| CellResult {
+            cell,
+            stable: true,
+            failure: None,
+            failure_time: None,
+            speed: Some(10.0),
+            straight_speed: Some(10.0),
+            curvature: Some(k),
+            curvature_spread: Some(sd),
+            stride_frequency: Some(2.0),
+            duty_factors: [Some(0.7); 4],
+            duty_ratio_fore: Some(1.0),
+            duty_ratio_hind: Some(1.0),
+        };
+        // The allowance is 0.2 |k| + 0.005: 0.025 at |k| = 0.1, for either sign.
+        assert_eq!(with(-0.1, 0.02).steady_curvature(), Some(-0.1));
+        assert_eq!(with(0.1, 0.02).steady_curvature(), Some(0.1));
+        assert_eq!(with(-0.1, 0.03).steady_curvature(), None);
     }
 }

@@ -60,6 +60,63 @@ fn json_output_and_pair_sweeps() {
     assert_eq!((c["s"].as_f64(), c["controls"]["bending"].as_f64(), c["controls"]["lateral_force"].as_f64()), (Some(0.5), Some(0.2), Some(50.0)));
 }
 
+/// A CSV file as rows of (column name -> text).
+fn csv_rows(text: &str) -> Vec<std::collections::HashMap<String, String>> {
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    lines.map(|l| header.iter().map(|h| h.to_string()).zip(l.split(',').map(String::from)).collect()).collect()
+}
+
+#[test]
+fn an_opposed_sweep_gives_the_second_strategy_the_negative_sign_and_each_cell_is_its_run() {
+    let out = tmp("opposed.csv");
+    let (code, _, err) = quadturn(&["sweep", "--opposed", "lateral-force+lateral-shift", "--propulsion", "850:850:1", "--t", "0.5:0.5:1", "--s", "0:1:3", "--axial-shift", "1", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("lateral-force-vs-lateral-shift") && err.contains("3 cells"), "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(!text.contains(",-0,"), "a negative zero in {text}");
+    let rows = csv_rows(&text);
+    let col = |r: usize, name: &str| rows[r][name].parse::<f64>().unwrap_or_else(|_| panic!("{name} of row {r}: '{}'", rows[r][name]));
+    // s = 0, 0.5, 1: 0 dyn with -0.495 cm, 125 dyn with -0.2475 cm, 250 dyn with 0 cm.
+    assert_eq!([0, 1, 2].map(|r| (col(r, "lateral_force"), col(r, "lateral_shift"))), [(0.0, -0.495), (125.0, -0.2475), (250.0, 0.0)]);
+    assert!(col(0, "curvature") < 0.0 && col(2, "curvature") > 0.0, "{text}");
+    // The middle cell (both against each other) is what `quadturn run` gives for its controls.
+    let (code, json, err) = quadturn(&["run", "--propulsion", "850", "--lateral-force", "125", "--lateral-shift", "-0.2475", "--axial-shift", "1", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    for (csv_name, json_name) in [("curvature", "curvature"), ("speed", "speed"), ("duty_ratio_fore", "duty_ratio_fore"), ("duty_ratio_hind", "duty_ratio_hind")] {
+        assert_eq!(Some(col(1, csv_name)), v[json_name].as_f64(), "{csv_name}");
+    }
+}
+
+#[test]
+fn bad_opposed_input_is_one_line_with_exit_2_and_writes_nothing() {
+    let out = tmp("never-opposed.csv");
+    let o = out.to_str().unwrap();
+    let grid = ["--propulsion", "850:850:1", "--t", "0:1:2", "--s", "0:1:3", "--axial-shift", "1", "--out", o];
+    let with = |extra: &[&'static str]| -> Vec<&str> { [&["sweep"][..], extra, &grid[..]].concat() };
+    for (args, wanted) in [
+        (with(&["--opposed", "lateral-force"]), "invalid opposed = 'lateral-force': valid form is two different strategies joined by +"),
+        (with(&["--opposed", "lateral-force+lateral-force"]), "invalid opposed = 'lateral-force+lateral-force': the two strategies must differ"),
+        (with(&["--opposed", "lateral-force+wiggle"]), "invalid opposed = 'wiggle': valid values are bending, lateral-force, lateral-shift"),
+        (with(&["--opposed", "lateral-force+lateral-shift", "--pair", "bending+lateral-force"]), "give one of --strategy, --pair and --opposed"),
+        (with(&["--opposed", "lateral-force+lateral-shift", "--intensity", "0:1:2"]), "--intensity is for --strategy sweeps"),
+        // The second strategy's negative extreme is checked like any value: h = 0.5 cm here.
+        (with(&["--opposed", "lateral-force+lateral-shift", "--half-width", "0.5"]), "invalid lateral-shift = -0.99: valid range is (-0.5, 0.5) cm"),
+        (vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--t", "0:1.5:2", "--s", "0:1:3", "--axial-shift", "1", "--out", o], "invalid t = 1.5: valid range is [0, 1]"),
+        (vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--t", "0:1:2", "--s", "-1:1:3", "--axial-shift", "1", "--out", o], "invalid s = -1: valid range is [0, 1]"),
+        (vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--s", "0:1:3", "--axial-shift", "1", "--out", o], "missing --t"),
+        (vec!["sweep", "--opposed", "--propulsion", "850:850:1"], "--opposed needs a value"),
+    ] {
+        let (code, _, err) = quadturn(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(wanted), "{err} lacks {wanted}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    assert!(!out.exists());
+}
+
 #[test]
 fn bad_sweep_input_is_one_line_with_exit_2_and_writes_nothing() {
     let out = tmp("never.csv");
@@ -85,12 +142,28 @@ fn figures_writes_every_figure_with_its_data() {
     let dir = tmp("figures");
     let (code, _, err) = quadturn(&["figures", "--out", dir.to_str().unwrap(), "--grid", "4"]);
     assert_eq!(code, 0, "{err}");
-    for f in ["fig5.svg", "fig6.svg", "fig7.svg", "fig8.svg", "fig9.svg", "fig10.svg", "fig11.svg", "fig5_bending.csv", "fig6.csv", "fig9.csv", "fig10.csv", "fig11.csv", "README.md"] {
+    for f in ["fig5.svg", "fig6.svg", "fig7.svg", "fig8.svg", "fig9.svg", "fig10.svg", "fig11.svg", "antagonistic.svg", "fig5_bending.csv", "fig6.csv", "fig9.csv", "fig10.csv", "fig11.csv", "antagonistic.csv", "README.md"] {
         let text = std::fs::read_to_string(dir.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert!(text.len() > 100, "{f} too short");
         if f.ends_with(".svg") {
-            assert!(text.starts_with("<svg") && text.contains("(regenerated)"), "{f}");
+            // The paper's figures say they are regenerated; the new one says it is not the paper's.
+            let mark = if f == "antagonistic.svg" { "(not in the paper)" } else { "(regenerated)" };
+            assert!(text.starts_with("<svg") && text.contains(mark), "{f}");
         }
     }
     assert!(!std::fs::read_dir(&dir).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().contains(".tmp-")));
+    // The antagonistic figure: both turn directions among its cells, every sign change
+    // inside [0, 1], and the index lists it with its data.
+    let rows = csv_rows(&std::fs::read_to_string(dir.join("antagonistic.csv")).unwrap());
+    let k: Vec<f64> = rows.iter().filter(|r| r["stable"] == "true").filter_map(|r| r["curvature"].parse().ok()).collect();
+    assert!(k.iter().any(|&k| k > 0.0) && k.iter().any(|&k| k < 0.0), "{k:?}");
+    assert!(rows.iter().all(|r| r["lateral_force"].parse::<f64>().unwrap() >= 0.0 && r["lateral_shift"].parse::<f64>().unwrap() <= 0.0));
+    let changes = std::fs::read_to_string(dir.join("antagonistic_sign_change.csv")).unwrap();
+    assert!(changes.starts_with("t,propulsion,straight_walking_speed,s_sign_change\n"), "{changes}");
+    for r in csv_rows(&changes) {
+        let s: f64 = r["s_sign_change"].parse().unwrap();
+        assert!((0.0..=1.0).contains(&s), "{r:?}");
+    }
+    let index = std::fs::read_to_string(dir.join("README.md")).unwrap();
+    assert!(index.contains("![Antagonistic configurations](antagonistic.svg)") && index.contains("antagonistic_sign_change.csv"), "{index}");
 }

@@ -1,5 +1,6 @@
 // Viridis, matplotlib's perceptually uniform colour map (van der Walt and Smith): 16 stops taken
 // from its 256-entry table (every 17th entry, first to last), interpolated linearly in sRGB.
+// And a diverging map for signed curvature, white at 0 (ColorBrewer's RdBu).
 
 const STOPS = [
   [68, 1, 84],
@@ -28,6 +29,33 @@ export function viridis(t) {
   const a = STOPS[i];
   const b = STOPS[i + 1];
   return [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * f));
+}
+
+// ColorBrewer's RdBu, 11 classes, from -1 (blue: right turns) to +1 (red: left turns); the
+// same stops as `figures::DIVERGING` in the Rust figures, so the page and the SVG agree.
+const DIVERGING = [
+  [5, 48, 97],
+  [33, 102, 172],
+  [67, 147, 195],
+  [146, 197, 222],
+  [209, 229, 240],
+  [247, 247, 247],
+  [253, 219, 199],
+  [244, 165, 130],
+  [214, 96, 77],
+  [178, 24, 43],
+  [103, 0, 31],
+];
+
+/** The colour at x in [-1, 1] (clamped; NaN gives the white centre) as [r, g, b], 0 to 255. */
+export function diverging(x) {
+  const v = Number.isFinite(x) ? Math.min(1, Math.max(-1, x)) : 0;
+  const f = ((v + 1) / 2) * (DIVERGING.length - 1);
+  const i = Math.min(DIVERGING.length - 2, Math.floor(f));
+  const w = f - i;
+  const a = DIVERGING[i];
+  const b = DIVERGING[i + 1];
+  return [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * w));
 }
 
 /** A CSS colour for [r, g, b]. */

@@ -1,10 +1,11 @@
-// The figures view: the paper's grids (propulsion × intensity, one strategy or a pair) computed
-// in Web Workers, drawn as a curvature heatmap that fills in column by column. Pointing at a
-// cell (or moving to it with the arrow keys) reads it out; a click or Enter loads it into the
-// live model; the computed cells export as CSV and the panel as PNG.
+// The figures view: the paper's grids (propulsion × intensity, one strategy, a pair, or a pair
+// against each other with a signed curvature) computed in Web Workers, drawn as a curvature
+// heatmap that fills in column by column. Pointing at a cell (or moving to it with the arrow
+// keys) reads it out; a click or Enter loads it into the live model with its signs; the
+// computed cells export as CSV and the panel as PNG.
 
 import init, { strategies as strategyTable, checkControl } from '../pkg/quadturn.js';
-import { makeGrid, cellControls, cellText, describe, toCsv, fmt } from './sweep-grid.js';
+import { makeGrid, parseKind, cellControls, cellText, describe, toCsv, fmt } from './sweep-grid.js';
 import { SweepPool, POOL_SIZE } from './sweep-pool.js';
 import { Heatmap, curvatureRange, render } from './heatmap.js';
 
@@ -37,7 +38,7 @@ function draw() {
   heatmap.draw({
     grid: state.grid,
     results: state.results,
-    range: curvatureRange(state.results),
+    range: curvatureRange(state.results, state.grid?.opposed),
     highlight,
     contrast: contrast(),
     placeholder: 'Choose a strategy and a grid, then press Compute.',
@@ -87,7 +88,7 @@ function readForm() {
     throw fieldError('fig-axial-shift', e.message ?? String(e));
   }
   let s = null;
-  if (kind.includes('+')) {
+  if (parseKind(kind)?.pair) {
     const sText = $('fig-s').value.trim();
     s = sText === '' ? NaN : Number(sText);
     if (!(s >= 0 && s <= 1)) throw fieldError('fig-s', 's: enter a number from 0 to 1');
@@ -231,7 +232,7 @@ function exportPng() {
   const extra = Math.ceil(lines.length * font * 1.35 + 14);
   c.width = Math.round(w * dpr);
   c.height = Math.round((h + extra) * dpr);
-  const view = { grid: state.grid, results: state.results, range: curvatureRange(state.results), highlight: null, contrast: contrast() };
+  const view = { grid: state.grid, results: state.results, range: curvatureRange(state.results, state.grid.opposed), highlight: null, contrast: contrast() };
   render(ctx, w, h + extra, dpr, { ...view, grid: null, placeholder: '' }); // the background all over
   render(ctx, w, h, dpr, view);
   ctx.font = `${font}px system-ui, sans-serif`;
@@ -247,7 +248,7 @@ function exportPng() {
 
 // Controls.
 function kindChanged() {
-  const pair = $('fig-kind').value.includes('+');
+  const pair = Boolean(parseKind($('fig-kind').value)?.pair);
   $('fig-s-field').hidden = !pair;
   $('fig-s').disabled = !pair;
 }

@@ -1,11 +1,12 @@
-// The figures' heatmap: one cell per run, coloured by curvature (viridis) where the model walked
-// on, hatched where it fell, empty where not computed yet; speed and intensity axes, a colour
+// The figures' heatmap: one cell per run, coloured by curvature where the model walked on
+// (viridis; for opposed strategies, whose net turn goes either way, a diverging map white at 0),
+// hatched where it fell, empty where not computed yet; speed and intensity axes, a colour
 // bar, and one highlighted cell. Drawn in CSS pixels on a devicePixelRatio-sized canvas; the same
 // function draws the PNG export.
 
 import { fitCanvas } from './canvas.js';
 import { PALETTE } from './draw.js';
-import { viridis, rgb } from './colormap.js';
+import { viridis, diverging, rgb } from './colormap.js';
 import { SPEED_PER_DYN, intensityLabel } from './sweep-grid.js';
 
 const MINUS = '\u2212';
@@ -27,13 +28,17 @@ export function niceTicks(lo, hi, count) {
   return { step, ticks };
 }
 
-function tickText(v, step) {
+function tickText(v, step, signed = false) {
   const s = v.toFixed(Math.max(0, -Math.floor(Math.log10(step) + 1e-9)));
-  return Number(s) === 0 ? s.replace(/^-/, '') : s.replace(/^-/, MINUS);
+  if (Number(s) === 0) return s.replace(/^-/, '');
+  return s.startsWith('-') ? s.replace(/^-/, MINUS) : `${signed ? '+' : ''}${s}`;
 }
 
-/** The colour scale of the stable cells' curvature: [min(0, lowest), max(0, highest)], or null. */
-export function curvatureRange(results) {
+/**
+ * The colour scale of the stable cells' curvature, or null: [min(0, lowest), max(0, highest)]
+ * (viridis), or with `diverging`, ±the largest magnitude so that white is exactly 0.
+ */
+export function curvatureRange(results, diverging = false) {
   let lo = Infinity;
   let hi = -Infinity;
   for (const column of results) {
@@ -44,10 +49,19 @@ export function curvatureRange(results) {
     }
   }
   if (hi === -Infinity) return null;
+  if (diverging) {
+    const m = Math.max(Math.abs(lo), Math.abs(hi), 1e-3);
+    return { lo: -m, hi: m, diverging: true };
+  }
   lo = Math.min(0, lo);
   hi = Math.max(0, hi);
   if (hi - lo < 1e-6) hi = lo + 1e-3;
-  return { lo, hi };
+  return { lo, hi, diverging: false };
+}
+
+/** The colour of curvature k on a range from curvatureRange. */
+export function curvatureColour(k, range) {
+  return range.diverging ? diverging(k / range.hi) : viridis((k - range.lo) / (range.hi - range.lo));
 }
 
 /** Is this cell drawn in colour (a stable run with a curvature)? */
@@ -89,7 +103,8 @@ export function render(ctx, w, h, dpr, view) {
   const left = Math.ceil(6 + f * 1.3 + 8 + yLabelW + 8);
   const barH = Math.max(20, ph - f * 2.6);
   const cTicks = range ? niceTicks(range.lo, range.hi, Math.max(2, Math.min(8, Math.round(barH / (f * 3))))) : null;
-  const cLabels = cTicks ? cTicks.ticks.map((v) => tickText(v, cTicks.step)) : [];
+  const signed = Boolean(grid.opposed); // the net turn goes either way: signs on the bar
+  const cLabels = cTicks ? cTicks.ticks.map((v) => tickText(v, cTicks.step, signed)) : [];
   const cLabelW = Math.max(ctx.measureText('unstable').width, ...cLabels.map((s) => ctx.measureText(s).width));
   const barW = 16;
   const right = Math.ceil(18 + barW + 8 + cLabelW + 10 + f * 1.3);
@@ -113,7 +128,7 @@ export function render(ctx, w, h, dpr, view) {
     if (!column) continue;
     column.forEach((r, row) => {
       if (coloured(r)) {
-        const [red, green, blue] = viridis((r.curvature - range.lo) / (range.hi - range.lo));
+        const [red, green, blue] = curvatureColour(r.curvature, range);
         image.data.set([red, green, blue, 255], ((n - 1 - row) * n + col) * 4);
       } else {
         fell.rect(...cellRect(col, row));
@@ -166,7 +181,8 @@ export function render(ctx, w, h, dpr, view) {
   // The colour bar, and the key for cells where the model fell.
   const bx = left + pw + 18;
   for (let i = 0; i < BAR_STEPS; i++) {
-    ctx.fillStyle = rgb(viridis((i + 0.5) / BAR_STEPS));
+    const f = (i + 0.5) / BAR_STEPS;
+    ctx.fillStyle = rgb(signed ? diverging(2 * f - 1) : viridis(f));
     const y0 = snap(top + barH * (1 - (i + 1) / BAR_STEPS));
     ctx.fillRect(bx, y0, barW, snap(top + barH * (1 - i / BAR_STEPS)) - y0);
   }
@@ -195,7 +211,7 @@ export function render(ctx, w, h, dpr, view) {
   ctx.translate(w - 6 - f * 0.6, top + barH / 2);
   ctx.rotate(Math.PI / 2);
   ctx.textAlign = 'center';
-  ctx.fillText('curvature (1/cm), + = left', 0, 0);
+  ctx.fillText(signed ? `curvature (1/cm): red + left, blue ${MINUS} right` : 'curvature (1/cm), + = left', 0, 0);
   ctx.restore();
 
   // The highlighted cell: a thick ring with a halo, visible on any colour.

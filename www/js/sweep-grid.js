@@ -1,4 +1,5 @@
 // The paper's sweep grids: propulsion (x) against one strategy's intensity, or a pair's t (y),
+// with the pair's signs alike (the paper's Fig. 9) or opposed (antagonistic configurations),
 // cut into columns of cells that share propulsion and axial shift (one sweepGroup call each,
 // so one warm-up each); the CSV of the results; texts that say what a grid and a cell are.
 
@@ -34,27 +35,40 @@ export function digitsFor(unit) {
 }
 
 /**
- * The grid for a kind ("bending", or a pair such as "bending+lateral-force"), a resolution n
- * (n × n cells), an axial shift (cm) and, for pairs, s. `table` is the model's strategies().
+ * A kind's strategies, named as the CLI's sweep labels them: "bending", a pair such as
+ * "bending+lateral-force" (same signs), or an opposed pair such as
+ * "lateral-force-vs-lateral-shift" (the second against the first). Null if it is none of these.
+ */
+export function parseKind(kind) {
+  const opposed = kind.includes('-vs-');
+  const names = kind.split(opposed ? '-vs-' : '+');
+  const known = names.every((n) => STRATEGY_NAMES.includes(n));
+  if (!known || !(names.length === 1 || (names.length === 2 && names[0] !== names[1]))) return null;
+  return { names, pair: names.length === 2, opposed };
+}
+
+/**
+ * The grid for a kind (see parseKind), a resolution n (n × n cells), an axial shift (cm) and,
+ * for pairs, s. `table` is the model's strategies().
  */
 export function makeGrid({ kind, n, axialShift, s }, table) {
-  const names = kind.split('+');
-  const strategies = names.map((name) => table.find((t) => t.name === name));
-  if (!(names.length === 1 || (names.length === 2 && names[0] !== names[1])) || strategies.some((x) => !x)) {
-    throw new Error(`unknown strategy or pair "${kind}"`);
-  }
-  const pair = names.length === 2;
+  const parsed = parseKind(kind);
+  const strategies = parsed?.names.map((name) => table.find((t) => t.name === name));
+  if (!parsed || strategies.some((x) => !x)) throw new Error(`unknown strategy or pair "${kind}"`);
+  const { names, pair, opposed } = parsed;
   const propulsion = linspace(PROPULSION_RANGE[0], PROPULSION_RANGE[1], n);
   const intensity = linspace(0, pair ? 1 : strategies[0].max, n);
-  // The magnitudes of a cell, computed as the CLI's sweep does (t s Max1 and t (1 - s) Max2).
+  // The magnitudes of a cell, computed as the CLI's sweep does (t s Max1 and t (1 - s) Max2;
+  // opposed, the second negative, + 0 making a zero 0 rather than -0 as the CLI's cells do).
+  const second = (x) => (opposed ? -(x * (1 - s) * strategies[1].max) + 0 : x * (1 - s) * strategies[1].max);
   const magnitudes = (x) => (pair
-    ? { [names[0]]: x * s * strategies[0].max, [names[1]]: x * (1 - s) * strategies[1].max }
+    ? { [names[0]]: x * s * strategies[0].max, [names[1]]: second(x) }
     : { [names[0]]: x });
   const columns = propulsion.map((p) => ({
     base: { propulsion: p, 'axial-shift': axialShift },
     cells: intensity.map(magnitudes),
   }));
-  return { kind, names, strategies, pair, n, axialShift, s: pair ? s : null, propulsion, intensity, columns };
+  return { kind, names, strategies, pair, opposed, n, axialShift, s: pair ? s : null, propulsion, intensity, columns };
 }
 
 /** A cell's controls as the live model takes them (names as the CLI flags; positive = left). */
@@ -87,10 +101,16 @@ export function toCsv(grid, results) {
   return lines.join('\n') + '\n';
 }
 
-/** "Lateral force" or "Body bending + lateral force". */
+/** "Lateral force", "Body bending + lateral force" or "Lateral force against lateral shift". */
 export function kindTitle(grid) {
   const [a, b] = grid.strategies;
-  return b ? `${a.title} + ${b.title.toLowerCase()}` : a.title;
+  if (!b) return a.title;
+  return `${a.title} ${grid.opposed ? 'against' : '+'} ${b.title.toLowerCase()}`;
+}
+
+/** Which way a signed control or curvature turns: positive is left (the model's convention). */
+export function side(x) {
+  return x > 0 ? 'left' : x < 0 ? 'right' : '';
 }
 
 /** The y axis: the strategy's magnitude in its unit, or t for a pair. */
@@ -111,9 +131,13 @@ export function describe(grid, results) {
   const total = grid.n * grid.n;
   const [a, b] = grid.strategies;
   const [p0, p1] = PROPULSION_RANGE;
-  const what = grid.pair
-    ? `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = t·s·${a.max} ${a.unit}, ${b.title.toLowerCase()} = t·(1−s)·${b.max} ${b.unit})`
-    : `${a.title}, 0 to ${a.max} ${a.unit}`;
+  let what = `${a.title}, 0 to ${a.max} ${a.unit}`;
+  if (grid.opposed) {
+    what = `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = +t·s·${a.max} ${a.unit}, toward the left; `
+      + `${b.title.toLowerCase()} = ${MINUS}t·(1−s)·${b.max} ${b.unit}, toward the right; curvature + left, ${MINUS} right)`;
+  } else if (grid.pair) {
+    what = `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = t·s·${a.max} ${a.unit}, ${b.title.toLowerCase()} = t·(1−s)·${b.max} ${b.unit})`;
+  }
   const speeds = `${fmt(p0 * SPEED_PER_DYN, 1)}–${fmt(p1 * SPEED_PER_DYN, 1)} cm/s`;
   const count = computed === total
     ? `${stable} of ${total} cells stable`
@@ -127,14 +151,18 @@ export function cellText(grid, col, row, result) {
   const parts = [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`];
   if (result?.stable && Number.isFinite(result.speed)) parts.push(`speed ${fmt(result.speed, 2, 'cm/s')} (measured)`);
   else parts.push(`speed ≈ ${fmt(c.propulsion * SPEED_PER_DYN, 1, 'cm/s')} (0.0297 × propulsion)`);
-  const magnitudes = grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}`);
+  // Opposed, each magnitude says its side too: the sign is the point of the configuration.
+  const towards = (v) => (grid.opposed && side(v) ? ` ${side(v)}` : '');
+  const magnitudes = grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}${towards(c[st.name])}`);
   parts.push(grid.pair ? `t ${fmt(grid.intensity[row], 3)} (${magnitudes.join(', ')})` : magnitudes[0]);
   if (!result) {
     parts.push('curvature not computed yet');
   } else if (result.stable) {
     const k = result.curvature;
     const radius = Number.isFinite(k) && Math.abs(k) > 1e-3 ? `, radius ${fmt(1 / Math.abs(k), 1, 'cm')}` : '';
-    parts.push(`curvature ${fmt(k, 4, '1/cm')}${radius}`, 'stable');
+    // No side for a curvature that shows as 0.0000.
+    const turn = Number.isFinite(k) && Number(k.toFixed(4)) !== 0 ? ` (${side(k)} turn)` : '';
+    parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, 'stable');
   } else {
     const why = (result.failure ?? 'unstable').replace(/_/g, ' ');
     const when = Number.isFinite(result.failure_time) ? ` at t = ${fmt(result.failure_time, 1, 's')}` : '';
