@@ -768,3 +768,472 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
     assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
   });
 });
+
+// ---------------------------------------------------------------- goals, pushes, ghost, sequences
+
+/** Pixels of #view whose colour is exactly one of `colours` ('#rrggbb'), optionally within
+ * `radius` CSS px of the client point `at`. Exact matches only: the inside of a stroke, not
+ * its antialiased edges. */
+function colourPixels(page, colours, { at = null, radius = 0 } = {}) {
+  return page.$eval('#view', (c, { colours, at, radius }) => {
+    const want = new Set(colours.map((h) => parseInt(h.slice(1), 16)));
+    const dpr = c.width / c.clientWidth;
+    const r = c.getBoundingClientRect();
+    let x0 = 0, y0 = 0, x1 = c.width, y1 = c.height;
+    let cx = 0, cy = 0, rr = 0;
+    if (at) {
+      cx = (at.x - r.left - c.clientLeft) * dpr;
+      cy = (at.y - r.top - c.clientTop) * dpr;
+      rr = radius * dpr;
+      x0 = Math.max(0, Math.floor(cx - rr)); x1 = Math.min(c.width, Math.ceil(cx + rr));
+      y0 = Math.max(0, Math.floor(cy - rr)); y1 = Math.min(c.height, Math.ceil(cy + rr));
+    }
+    if (x1 <= x0 || y1 <= y0) return 0;
+    const d = c.getContext('2d').getImageData(x0, y0, x1 - x0, y1 - y0).data;
+    let n = 0;
+    for (let y = y0; y < y1; y++) {
+      for (let x = x0; x < x1; x++) {
+        if (at && Math.hypot(x - cx, y - cy) > rr) continue;
+        const i = 4 * ((y - y0) * (x1 - x0) + (x - x0));
+        if (d[i + 3] === 255 && want.has((d[i] << 16) | (d[i + 1] << 8) | d[i + 2])) n++;
+      }
+    }
+    return n;
+  }, { colours, at, radius });
+}
+
+/** The main canvas's box (client px), its centre and its CSS px per world cm when following. */
+async function viewBox(page) {
+  const b = await page.$eval('#view', (c) => {
+    const r = c.getBoundingClientRect();
+    return { x: r.left + c.clientLeft, y: r.top + c.clientTop, w: c.clientWidth, h: c.clientHeight };
+  });
+  return { ...b, cx: b.x + b.w / 2, cy: b.y + b.h / 2, perCm: Math.min(b.w, b.h) / 20 };
+}
+
+/** A pointer drag on the view from `from` by (dx, dy) client px, in small moves like a hand. */
+async function dragOnView(page, from, dx, dy) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x + dx, from.y + dy, { steps: 10 });
+  await page.mouse.up();
+}
+
+const position = async (page) => (await text(page, 'out-position')).replace(/\u2212/g, '-').replace(/\s*cm$/, '').split(',').map(Number);
+const mode = (page) => text(page, 'out-mode');
+const locked = (page) => page.$eval('#manual-controls', (f) => f.disabled);
+
+// The controller's configuration colours on white (draw.js PALETTE.normal.tags, tags 1-5).
+const TAG_COLOURS = ['#d55e00', '#0072b2', '#009e73', '#cc79a7', '#e69f00'];
+const GOAL_COLOUR = '#0b7a3e';
+const PUSH_COLOUR = '#d6006f';
+
+test('12a. goal steering: the corner course with the "best" policy is reached, the trace coloured by strategy', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=4', async ({ page }) => {
+    await sleep(500);
+    assert.equal(await mode(page), 'manual');
+    assert.equal(await colourPixels(page, TAG_COLOURS), 0, 'no controller colours on the trace before a goal');
+    assert.equal(await page.isVisible('#steer-status'), false, 'no goal status without a goal');
+    await page.selectOption('#steer-course', 'corner');
+    await page.selectOption('#steer-policy', 'best');
+    assert.equal(await page.isChecked('#steer-adapt'), true, 'the best policy adapts its speed by default');
+    const start = Date.now();
+    await page.click('#steer-start');
+    await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: '#out-mode to read "goal"', page });
+    assert.equal(await locked(page), true, 'the sliders take no input while the controller steers');
+    assert.equal(await page.isVisible('#manual-note'), true, 'the page says why the sliders are locked');
+
+    const configs = new Set();
+    const progress = [];
+    const announced = await waitFor(async () => {
+      const c = await text(page, 'steer-config');
+      if (c !== '–') configs.add(c);
+      const p = await readNumber(page, 'steer-progress');
+      if (Number.isFinite(p)) progress.push(p);
+      const a = await text(page, 'steer-announce');
+      return /^Goal reached in/.test(a) && a;
+    }, 60_000, { label: 'the corner course to be reached', page, interval: 200 });
+    const wall = (Date.now() - start) / 1000;
+    await EXPECT_NO_FAILURE(page);
+    assert.equal(await page.getAttribute('#steer-announce', 'role'), 'status');
+    assert.equal(await text(page, 'steer-progress'), '100 %');
+    assert.ok(progress.length >= 3 && progress[0] < 50, `progress seen: ${progress.join(', ')}`);
+    assert.ok(progress.every((p, i) => i === 0 || p >= progress[i - 1] - 1), `progress never goes back: ${progress.join(', ')}`);
+    const time = await readNumber(page, 'steer-time');
+    assert.ok(time > 1 && time < 60, `time to goal ${time} s`);
+    assert.ok(configs.size >= 1 && !configs.has('fell'), `strategies seen: ${[...configs].join(', ')}`);
+    const names = await page.$$eval('#steer-legend li', (ls) => ls.map((l) => l.textContent.trim()));
+    for (const c of configs) assert.ok(names.includes(c), `"${c}" is in the trace legend (${names.join(', ')})`);
+    assert.equal(await page.isVisible('#steer-legend-box'), true, 'the trace legend is shown');
+    const coloured = await colourPixels(page, TAG_COLOURS);
+    assert.ok(coloured > 100, `only ${coloured} trace pixels in controller colours`);
+
+    await page.click('#steer-stop');
+    await waitFor(async () => (await mode(page)) === 'manual', 5000, { label: '#out-mode back to "manual"', page });
+    assert.equal(await locked(page), false, 'Stop hands the sliders back');
+    console.log(`goal: corner with "best" in ${time} s simulated (${wall.toFixed(1)} s wall at 4x), strategies ${[...configs].join(' / ')}; ${announced}`);
+  });
+});
+
+test('12b. a click on the view places a point target there, and the model goes to it', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=4&paused=1', async ({ page }) => {
+    const v = await viewBox(page);
+    // 10 cm ahead and 6 cm to the left of the COM, which the paused view keeps at its centre.
+    const at = { x: v.cx + 10 * v.perCm, y: v.cy - 6 * v.perCm };
+    const mirror = { x: v.cx - 10 * v.perCm, y: v.cy + 6 * v.perCm };
+    await page.mouse.click(at.x, at.y);
+    await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: '#out-mode to read "goal" after a click', page });
+    assert.equal(await value(page, 'steer-course'), 'point', 'a click chooses the point course');
+    assert.equal(await page.isVisible('#steer-status'), true, 'the goal status is shown');
+    await sleep(200);
+    const here = await colourPixels(page, [GOAL_COLOUR], { at, radius: 14 });
+    const there = await colourPixels(page, [GOAL_COLOUR], { at: mirror, radius: 14 });
+    assert.ok(here > 10, `the goal marker is drawn where the click was (${here} pixels)`);
+    assert.equal(there, 0, 'no goal marker at the mirror point');
+    const [x0, y0] = await position(page);
+
+    await page.click('#play');
+    await waitFor(async () => /^Goal reached in/.test(await text(page, 'steer-announce')), WAIT, { label: 'the point target to be reached', page });
+    const [x1, y1] = await position(page);
+    const moved = Math.hypot(x1 - x0, y1 - y0);
+    assert.ok(y1 - y0 > 1.5 && x1 - x0 > 4, `the model went ahead and to the left: (${x0}, ${y0}) -> (${x1}, ${y1})`);
+    console.log(`goal: point target by click reached after ${await text(page, 'steer-time')}, moved ${moved.toFixed(1)} cm`);
+  });
+});
+
+test('12c. a drag on the view pushes the body; a very strong push makes it fall', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=1', async ({ page }) => {
+    // Time and position from one readout (they are written together), x along the walk.
+    const snap = () => page.evaluate(() => {
+      const n = (id) => parseFloat(document.getElementById(id).textContent.replace(/\u2212/g, '-'));
+      return { t: n('out-time'), x: n('out-position') };
+    });
+    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+    // The walk's own speed, from two positions a second apart: a push is measured against it.
+    const s0 = await snap();
+    await sleep(1000);
+    const s1 = await snap();
+    const v = (s1.x - s0.x) / (s1.t - s0.t);
+    assert.ok(v > 5, `walking along +x at ${v} cm/s`);
+    await sleep(1000);
+    const s2 = await snap();
+    const drift = s1.x + v * (s2.t - s1.t) - s2.x;
+    assert.ok(Math.abs(drift) < 0.4, `unpushed, the walk keeps its pace (${drift.toFixed(2)} cm off)`);
+
+    // A 5-cm drag to the left of the screen: 125 g·cm/s backward, against the walk.
+    const view = await viewBox(page);
+    await dragOnView(page, { x: view.cx + 2 * view.perCm, y: view.cy + 3 * view.perCm }, -5 * view.perCm, 0);
+    const s3 = await snap();
+    const pushed = await text(page, 'push-status');
+    assert.match(pushed, /^Push of 125 g·cm\/s, Δv 5\.0 cm\/s backward, at t = [\d.]+ s: watching/, `a 5-cm drag: ${pushed}`);
+    await sleep(1500);
+    const s4 = await snap();
+    const lag = s3.x + v * (s4.t - s3.t) - s4.x;
+    assert.ok(lag > 0.5, `the push set the body back: ${lag.toFixed(2)} cm behind its pace`);
+    const outcome = await waitFor(async () => {
+      const s = await text(page, 'push-status');
+      return /recovered|fell/.test(s) && s;
+    }, 10_000, { label: 'the push outcome' });
+    assert.match(outcome, /the gait recovered/);
+    await EXPECT_NO_FAILURE(page);
+    console.log(`push: ${pushed.replace(/: watching.*/, '')}: ${lag.toFixed(2)} cm behind the walk's pace 1.5 s later (unpushed: ${drift.toFixed(2)}); ${outcome.replace(/.*: /, '')}`);
+
+    // While a drag is under way, its arrow is drawn; released, it is gone.
+    await page.mouse.move(view.cx, view.cy);
+    await page.mouse.down();
+    await page.mouse.move(view.cx + 4 * view.perCm, view.cy - 4 * view.perCm, { steps: 5 });
+    await sleep(200);
+    const arrow = await colourPixels(page, [PUSH_COLOUR]);
+    await page.keyboard.press('Escape'); // cancels the drag: no push
+    await page.mouse.up();
+    await sleep(200);
+    assert.ok(arrow > 50, `the drag's arrow is drawn (${arrow} pixels)`);
+    assert.equal(await colourPixels(page, [PUSH_COLOUR]), 0, 'no arrow after the drag ends');
+    assert.equal(await text(page, 'push-status'), outcome, 'Escape cancels the push');
+
+    // From the view's lower left corner to the window's upper right: more than the limit.
+    await dragOnView(page, { x: view.x + 5, y: view.y + view.h - 5 }, 1275 - view.x, -(view.y + view.h - 10));
+    const hard = await text(page, 'push-status');
+    assert.match(hard, /^Push of 1000 g·cm\/s \(the limit\)/, `a drag far beyond the limit is capped: ${hard}`);
+    const fell = await waitFor(() => failureText(page), 10_000, { label: 'a fall after the strong push' });
+    assert.match(fell, /The model fell at t = /);
+    await waitFor(async () => /the model fell/.test(await text(page, 'push-status')), 5000, { label: 'the push status to report the fall' });
+    console.log(`push: ${hard.replace(/, at t.*/, '')} -> ${fell}`);
+  });
+});
+
+test('12d. a ghost forks the model, runs beside it with its own controls or policy, and goes', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=4', async ({ page }) => {
+    assert.equal(await text(page, 'ghost-status'), 'none');
+    assert.equal(await page.isDisabled('#ghost-remove'), true, 'nothing to remove yet');
+    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+    await page.click('#ghost-start');
+    const t = async () => Number((/t = ([\d.]+) s/.exec(await text(page, 'ghost-status')) ?? [])[1]);
+    await waitFor(async () => /^running: t = /.test(await text(page, 'ghost-status')), 5000, { label: 'the ghost to run', page });
+    const t1 = await t();
+    await waitFor(async () => (await t()) > t1 + 0.5, 5000, { label: 'the ghost\'s time to advance', page });
+    assert.equal(await page.isVisible('#ghost-form'), true, 'the ghost\'s controls are offered');
+    assert.equal(Number(await value(page, 'ghost-propulsion')), 330, 'prefilled from the model');
+
+    // Its own controls: a lateral force turns the ghost while the model walks straight on.
+    await page.fill('#ghost-lateral-force', '200');
+    await page.click('#ghost-apply');
+    const k = await waitFor(async () => {
+      const m = /curvature ([\d.-]+) \/cm/.exec(await text(page, 'ghost-status'));
+      return m && Number(m[1]) > 0.03 && Number(m[1]);
+    }, WAIT, { label: 'the ghost to turn', page });
+    const main = await readNumber(page, 'out-curvature');
+    assert.ok(Math.abs(main) < 0.01, `the model itself still walks straight (curvature ${main})`);
+    await page.fill('#ghost-bending', '9');
+    await page.click('#ghost-apply');
+    assert.match(await text(page, 'ghost-message'), /bending/, 'a bad ghost control is reported');
+
+    await page.click('#ghost-remove');
+    assert.equal(await text(page, 'ghost-status'), 'none');
+    assert.equal(await page.isVisible('#ghost-form'), false);
+    assert.equal(await page.isDisabled('#ghost-remove'), true);
+
+    // During a goal: the ghost runs the same course with another policy.
+    await page.selectOption('#steer-course', 'corner');
+    await page.selectOption('#steer-policy', 'fixed:lateral-force');
+    await page.click('#steer-start');
+    await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: 'the goal to start', page });
+    assert.equal(await page.isDisabled('#ghost-policy'), false, 'a policy for the ghost is offered during a goal');
+    await page.selectOption('#ghost-policy', 'best');
+    await page.click('#ghost-start');
+    const status = await waitFor(async () => {
+      const s = await text(page, 'ghost-status');
+      return /progress \d+ %/.test(s) && s;
+    }, 5000, { label: 'the ghost to follow the course', page });
+    assert.equal(await page.isDisabled('#ghost-apply'), true, 'the ghost\'s fields are off while its controller drives it');
+    assert.equal(await mode(page), 'goal', 'the model still follows its goal');
+    console.log(`ghost: lateral force 200 -> curvature ${k} /cm (model ${main}); with a goal: ${status}`);
+    await page.click('#ghost-remove');
+    assert.equal(await text(page, 'ghost-status'), 'none');
+  });
+});
+
+test('12e. a schedule runs from a reset and its steps apply at their times', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=4', async ({ page }) => {
+    // Errors are shown, and nothing is reset or started.
+    await page.fill('#seq-json', '{"steps": [');
+    await page.click('#seq-run');
+    assert.match(await text(page, 'seq-error'), /not valid JSON/);
+    await page.fill('#seq-json', '{"steps": [{"t": 1, "set": {"bending": 5}}]}');
+    await page.click('#seq-run');
+    const err = await text(page, 'seq-error');
+    assert.match(err, /steps\[0\]\.set\.bending/, `the error names the step and field: ${err}`);
+    assert.match(err, /valid range/, err);
+    assert.equal(await page.isVisible('#seq-error'), true);
+    assert.equal(await mode(page), 'manual');
+
+    await page.selectOption('#seq-example', 'zigzag');
+    const schedule = JSON.parse(await value(page, 'seq-json'));
+    const times = schedule.steps.map((s) => s.t);
+    assert.ok(times.length >= 3 && times.every(Number.isFinite), `zigzag has timed steps: ${times}`);
+    await sleep(2000); // let time pass, so that "from reset" shows
+    const before = await readNumber(page, 'out-time');
+    await page.click('#seq-run');
+    assert.equal(await page.isVisible('#seq-error'), false, 'a good schedule clears the error');
+    await waitFor(async () => (await mode(page)) === 'schedule', 5000, { label: '#out-mode to read "schedule"', page });
+    const after = await readNumber(page, 'out-time');
+    assert.ok(before > 5 && after < Math.min(3, before - 2), `the run starts from a reset: t = ${before} s before, ${after} s after`);
+    assert.equal(await locked(page), true, 'the sliders follow the schedule');
+
+    const seen = { left: 0, right: 0 };
+    await waitFor(async () => {
+      const f = Number(await value(page, 'ctl-lateral-force'));
+      if (f >= 150) seen[(await page.isChecked('#turn-right')) ? 'right' : 'left']++;
+      return /^done/.test(await text(page, 'seq-status'));
+    }, 40_000, { label: 'the schedule to finish', page, interval: 150 });
+    assert.ok(seen.left > 0 && seen.right > 0, `the sliders showed the force to the left and to the right: ${JSON.stringify(seen)}`);
+    const items = await page.$$eval('#seq-applied li', (ls) => ls.map((l) => l.textContent.trim()));
+    assert.equal(items.length, times.length, items.join('\n'));
+    const at = items.map((s, i) => {
+      const m = /^step (\d+) \(t = ([\d.]+) s\): applied at t = ([\d.]+) s/.exec(s);
+      assert.ok(m, `item ${i}: "${s}"`);
+      assert.equal(Number(m[1]), i + 1, `steps listed in order: ${s}`);
+      assert.equal(Number(m[2]), times[i], `the trigger as written: ${s}`);
+      return Number(m[3]);
+    });
+    for (let i = 0; i < times.length; i++) {
+      assert.ok(Math.abs(at[i] - times[i]) <= 0.02, `step ${i + 1} applied at ${at[i]} s, its trigger is t = ${times[i]} s`);
+    }
+    assert.equal(await page.isDisabled('#seq-stop'), true, 'nothing to stop once done');
+    await waitFor(async () => (await mode(page)) === 'manual', 5000, { label: '#out-mode back to "manual" once done', page });
+    assert.equal(await locked(page), false, 'the sliders are handed back once the schedule is done');
+    assert.equal(Number(await value(page, 'ctl-lateral-force')), 0, 'from where the schedule left the controls');
+    await EXPECT_NO_FAILURE(page);
+    console.log(`sequence: zigzag applied at ${at.join(', ')} s (triggers ${times.join(', ')} s)`);
+  });
+});
+
+// ---------------------------------------------------------------- antagonistic configurations
+
+/** A turning slider's value text, its "against the turn" box and the link's value for it. */
+async function turningState(page, name) {
+  return {
+    slider: Number(await value(page, `ctl-${name}`)),
+    text: await text(page, `ctl-${name}-value`),
+    against: await page.isChecked(`#ctl-${name}-against`),
+    url: new URL(page.url()).searchParams.get(name),
+  };
+}
+
+// At 850 dyn and 1 cm axial shift, 50 dyn of lateral force alone turns left by 0.009 /cm; with
+// 0.4 cm of lateral shift the same way 0.059 /cm, against it -0.036 /cm (`quadturn run
+// --propulsion 850 --lateral-force 50 --lateral-shift -0.4 --axial-shift 1`): the sign of the
+// curvature shows which sign reached the model.
+test('11a. "against the turn" sends a negative lateral shift while lateral force turns left; the link round-trips', { timeout: TEST_TIMEOUT }, async () => {
+  let link;
+  await withPage('?speed=4&propulsion=850&axial-shift=1&lateral-force=50', async ({ page }) => {
+    assert.equal(await page.isChecked('#turn-left'), true);
+    await setSlider(page, 'ctl-lateral-shift', 0.4);
+    const along = await waitReadout(page, 'out-curvature', (v) => v > 0.03, 'to be > 0.03 (both toward the left)', STEERING);
+    // The box is reached and set from the keyboard, and says which control it belongs to.
+    const box = page.getByRole('checkbox', { name: 'Lateral shift against the turn' });
+    assert.equal(await box.count(), 1, 'one checkbox named "Lateral shift against the turn"');
+    await box.focus();
+    await page.keyboard.press('Space');
+    assert.equal(await box.isChecked(), true, 'Space checked the box');
+    assert.equal(await page.isChecked('#turn-left'), true, 'the turn direction stays left');
+    const shift = await turningState(page, 'lateral-shift');
+    assert.deepEqual([shift.slider, shift.text, shift.url], [0.4, '0.40 cm right (against the turn)', '-0.4']);
+    const force = await turningState(page, 'lateral-force');
+    assert.deepEqual([force.text, force.against, force.url], ['50 dyn left', false, '50']);
+    const against = await waitReadout(page, 'out-curvature', (v) => v < -0.015, 'to be < -0.015 (the shift against the force)', STEERING);
+    console.log(`antagonistic: lateral force 50 dyn left with lateral shift 0.4 cm left: ${along} /cm; against, to the right: ${against} /cm`);
+    link = new URL(page.url()).search;
+  });
+  // The shared link: the same signed values, the same turn direction and boxes.
+  await withPage(`${link}&paused=1`, async ({ page }) => {
+    assert.equal(await page.isChecked('#turn-left'), true);
+    const shift = await turningState(page, 'lateral-shift');
+    assert.deepEqual([shift.slider, shift.text, shift.against], [0.4, '0.40 cm right (against the turn)', true]);
+    const force = await turningState(page, 'lateral-force');
+    assert.deepEqual([force.slider, force.text, force.against], [50, '50 dyn left', false]);
+    assert.equal(await page.isVisible('#url-message'), false, 'no #url-message for a good link');
+  });
+  // The first non-zero of bending, lateral force and lateral shift sets the turn direction.
+  await withPage('?paused=1&lateral-force=-100&lateral-shift=0.3&bending=0', async ({ page }) => {
+    assert.equal(await page.isChecked('#turn-right'), true, 'lateral force < 0: a right turn');
+    const force = await turningState(page, 'lateral-force');
+    assert.deepEqual([force.text, force.against], ['100 dyn right', false]);
+    const shift = await turningState(page, 'lateral-shift');
+    assert.deepEqual([shift.text, shift.against], ['0.30 cm left (against the turn)', true]);
+    assert.equal((await turningState(page, 'bending')).against, false, 'a zero is never against');
+    // Turning the other way mirrors everything: each control keeps its side relative to the turn.
+    await page.check('#turn-left');
+    const url = new URL(page.url()).searchParams;
+    assert.deepEqual([url.get('lateral-force'), url.get('lateral-shift')], ['100', '-0.3']);
+  });
+});
+
+test('11b. figures view: lateral force against lateral shift, 10 x 10, signed curvature on a diverging scale', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?paused=1', async ({ page, errors }) => {
+    const kind = 'lateral-force-vs-lateral-shift';
+    assert.match(await page.$eval(`#fig-kind option[value="${kind}"]`, (o) => o.textContent), /against lateral shift \(opposed signs\)/);
+    await page.selectOption('#fig-kind', kind);
+    assert.equal(await page.isVisible('#fig-s'), true, '#fig-s is offered for the opposed pair');
+    await page.fill('#fig-s', '0.5');
+    const run = await runFigure(page, { kind, resolution: 10, axialShift: 1 });
+    console.log(`antagonistic figure: 10x10 panel: ${run.status} (${run.wall.toFixed(1)} s from the click)`);
+    assert.equal(await page.$eval('#fig-progress', (p) => [p.value, p.max].join('/')), '100/100');
+    const caption = await text(page, 'fig-caption');
+    assert.match(caption, /Lateral force against lateral shift at s = 0\.5/);
+    assert.match(caption, /curvature \+ left, \u2212 right/);
+    assert.match(caption, /of 100 cells stable/);
+    const st = await canvasStats(page, 'fig-heatmap');
+    assert.ok(st.distinct >= 30 && st.nonBackground > 0.2, `#fig-heatmap: ${JSON.stringify(st)}`);
+
+    // The cells as computed: the force positive, the shift negative, turns to both sides.
+    const csv = await downloadOf(page, '#fig-csv');
+    const rows = csv.bytes.toString('utf8').trim().split('\n').slice(1).map((l) => l.split(','));
+    assert.equal(rows.length, 100);
+    assert.ok(rows.every((r) => Number(r[2]) >= 0 && Number(r[3]) <= 0 && r[3] !== '-0'), 'force >= 0, shift <= 0, no -0');
+    const turns = rows.map((r, i) => ({ col: Math.floor(i / 10), row: i % 10, force: Number(r[2]), k: r[5] === 'true' ? Number(r[8]) : NaN }));
+    // The sharpest turn each way with some lateral force (so the turn direction is left and
+    // the shift is against it).
+    const sharpest = (sign) => turns.filter((c) => c.force > 0 && sign * c.k > 0.005).sort((a, b) => sign * (b.k - a.k))[0];
+    const left = sharpest(1);
+    const right = sharpest(-1);
+    assert.ok(left && right, `a left and a right turn among the cells: ${JSON.stringify(turns.filter((c) => Number.isFinite(c.k)))}`);
+
+    // Their colours: reddish for the left turn, bluish for the right, either side of white.
+    const box = await plotBox(page);
+    const centre = (c) => ({ x: box.x + (c.col + 0.5) * (box.w / 10), y: box.y + box.h - (c.row + 0.5) * (box.h / 10) });
+    const colour = (c) => page.$eval('#fig-heatmap', (el, [col, row]) => {
+      const [x, y, w, h] = el.dataset.plot.split(' ').map(Number);
+      const dpr = el.width / el.clientWidth;
+      const px = Math.round((x + (col + 0.5) * (w / 10)) * dpr);
+      const py = Math.round((y + h - (row + 0.5) * (h / 10)) * dpr);
+      return [...el.getContext('2d').getImageData(px, py, 1, 1).data.slice(0, 3)];
+    }, [c.col, c.row]);
+    const [lr, , lb] = await colour(left);
+    const [rr, , rb] = await colour(right);
+    assert.ok(lr >= lb + 5, `the left turn (${left.k} /cm) is drawn red: red ${lr}, blue ${lb}`);
+    assert.ok(rb >= rr + 5, `the right turn (${right.k} /cm) is drawn blue: red ${rr}, blue ${rb}`);
+
+    // Hover says the signs; a click loads them into the sliders.
+    await page.mouse.move(centre(right).x, centre(right).y);
+    const hover = await waitFor(async () => {
+      const s = await text(page, 'fig-hover');
+      return /right turn/.test(s) && s;
+    }, 5000, { label: '#fig-hover to show the right-turning cell' });
+    assert.match(hover, /lateral force \d+ dyn left/);
+    assert.match(hover, /lateral shift \u22120\.\d\d cm right/);
+    assert.match(hover, /curvature \u22120\.\d{4} 1\/cm \(right turn\)/);
+    await page.evaluate(() => document.addEventListener('quadturn-load', (e) => { window.__figLoad = e.detail; }));
+    await page.mouse.click(centre(right).x, centre(right).y);
+    const detail = await waitFor(() => page.evaluate(() => window.__figLoad ?? null), 5000, { label: 'a quadturn-load event' });
+    assert.ok(detail['lateral-force'] > 0 && detail['lateral-shift'] < 0, `signed cell controls: ${JSON.stringify(detail)}`);
+    await waitFor(async () => (await page.isChecked('#ctl-lateral-shift-against')) && Number(await value(page, 'ctl-lateral-force')) > 0, 5000, {
+      label: 'the sliders to take the cell: lateral shift against the turn',
+    });
+    assert.equal(await page.isChecked('#turn-left'), true, 'lateral force > 0 comes first: a left turn');
+    assert.match(await text(page, 'ctl-lateral-shift-value'), /cm right \(against the turn\)$/);
+    const url = new URL(page.url()).searchParams;
+    assert.ok(Number(url.get('lateral-shift')) < 0 && Number(url.get('lateral-force')) > 0, `link ${page.url()}`);
+    console.log(`antagonistic figure: loaded ${JSON.stringify(detail)}; hover "${hover}"`);
+    assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
+  });
+});
+
+test('12f. goal, push, ghost and sequence controls are labelled and work from the keyboard', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=2', async ({ page }) => {
+    const unlabelled = await page.$$eval('.steer, .push, .ghost, .sequence', (boxes) => boxes.flatMap((b) => [...b.querySelectorAll('input, select, textarea, button, output, progress')]
+      .filter((el) => (el.tagName === 'BUTTON' ? !el.textContent.trim() : !(el.labels?.length || el.getAttribute('aria-labelledby') || el.getAttribute('aria-label'))))
+      .map((el) => el.id || el.outerHTML.slice(0, 60))));
+    assert.deepEqual(unlabelled, [], 'every control and readout has a label');
+    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+
+    await page.focus('#push-left');
+    await page.keyboard.press('Enter');
+    assert.match(await text(page, 'push-status'), /^Push of 100 g·cm\/s, Δv 4\.0 cm\/s to the left, at t = /);
+    await page.focus('#push-right');
+    await page.keyboard.press('Space');
+    assert.match(await text(page, 'push-status'), /^Push of 100 g·cm\/s, Δv 4\.0 cm\/s to the right, at t = /);
+
+    // The point course from the keyboard: a point ahead and to the right, typed in.
+    await page.focus('#steer-course');
+    await page.selectOption('#steer-course', 'point');
+    assert.equal(await page.isVisible('#steer-ahead'), true, 'the point course asks where');
+    assert.equal(await page.isVisible('#steer-radius'), false, 'and no radius');
+    await page.fill('#steer-left', '-12');
+    await page.focus('#steer-start');
+    await page.keyboard.press('Enter');
+    await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: 'the goal to start from the keyboard', page });
+    const h0 = await readNumber(page, 'out-heading');
+    const h1 = await waitReadout(page, 'out-heading', (h) => h < h0 - 10, `to turn right of ${h0}°`);
+    await page.focus('#steer-stop');
+    await page.keyboard.press('Enter');
+    await waitFor(async () => (await mode(page)) === 'manual', 5000, { label: 'Stop from the keyboard', page });
+    // A bad radius is refused with a message naming it, and nothing starts.
+    await page.selectOption('#steer-course', 'circle');
+    await page.fill('#steer-radius', '500');
+    await page.click('#steer-start');
+    assert.match(await text(page, 'steer-error'), /radius/, 'the error names the radius');
+    assert.equal(await mode(page), 'manual');
+    console.log(`keyboard: pushes left and right; a point 12 cm to the right: heading ${h0}° -> ${h1}°; radius 500: "${await text(page, 'steer-error')}"`);
+  });
+});

@@ -1,12 +1,15 @@
-// Drawing the model on the main canvas, in cm: grid and scale bar, COM trace, support polygon,
-// body frame (bent when bending is on), paws, COM, and optional force and load overlays.
+// Drawing the main canvas, in cm: grid and scale bar, the course of a goal (path, arena, goal
+// marker), the animals (the live model and, when there is one, its ghost, each drawn by
+// draw-animal.js in its own style) and the push arrow while a drag is under way.
 
 import { fitCanvas } from './canvas.js';
+import { drawBody, drawTrace } from './draw-animal.js';
+import { arrow, haloLabel, label, polyline } from './shapes.js';
 
-const LIMBS = ['LF', 'RF', 'LH', 'RH'];
 const VIEW_SPAN = 20; // cm shown across the shorter side when following the animal
 const PROPULSION_ARROW = 2.5; // cm: a force of F0 is drawn this long
-const MAX_ARROW = 8; // cm
+const MARGIN = 12; // cm kept around the COMs and the course in the whole-walk view: a body and its label
+const GHOST_ALPHA = 0.45;
 
 export const PALETTE = {
   normal: {
@@ -14,6 +17,10 @@ export const PALETTE = {
     support: 'rgba(31, 95, 191, 0.20)', supportEdge: '#1f5fbf', com: '#c0392b',
     limbs: { LF: '#d35400', RF: '#16a085', LH: '#8e44ad', RH: '#2c6fbb' },
     force: '#c0392b', lateral: '#0b7a3e', pendulum: '#e67e22', shifted: '#1f5fbf',
+    course: '#5a5a66', arena: '#9a9aa6', goal: '#0b7a3e', push: '#d6006f', ghost: '#5a5a66',
+    // The controller's configurations along the trace (tag 1, 2, ...): the Okabe-Ito colours
+    // that hold up on white, distinguishable with the common colour-vision deficiencies.
+    tags: ['#d55e00', '#0072b2', '#009e73', '#cc79a7', '#e69f00', '#56b4e9', '#000000', '#8c510a'],
     line: 1, paw: 0.45,
   },
   contrast: {
@@ -21,9 +28,17 @@ export const PALETTE = {
     support: 'rgba(255, 225, 77, 0.28)', supportEdge: '#ffe14d', com: '#ff5544',
     limbs: { LF: '#ffb000', RF: '#00e5a0', LH: '#ff66ff', RH: '#4db8ff' },
     force: '#ff5544', lateral: '#66ff66', pendulum: '#ffb000', shifted: '#00e5ff',
+    course: '#d0d0d0', arena: '#8a8a8a', goal: '#66ff66', push: '#b4ff00', ghost: '#c8c8c8',
+    tags: ['#ff8c42', '#4db8ff', '#66ff66', '#ffe14d', '#ff5c8a', '#00e5ff', '#ffffff', '#c9a0ff'],
     line: 1.8, paw: 0.55,
   },
 };
+
+/** The trace colour for configuration `tag` (0: no controller, the plain trace colour). */
+export function tagColour(tag, contrast) {
+  const P = contrast ? PALETTE.contrast : PALETTE.normal;
+  return tag === 0 ? P.trace : P.tags[(tag - 1) % P.tags.length];
+}
 
 export class Renderer {
   constructor(canvas, layout) {
@@ -32,6 +47,7 @@ export class Renderer {
     this.L = layout;
     this.options = { follow: true, forces: false, loads: false, contrast: false, propulsion: 330 };
     this.fixedView = null;
+    this.last = null; // the transform of the last drawing, for mapping pointer positions
   }
 
   set(options) {
@@ -43,176 +59,128 @@ export class Renderer {
     this.fixedView = null;
   }
 
-  /** World-to-canvas transform: follow the COM, or fit the whole trace (fixed world view). */
-  transform(f, trace) {
+  /**
+   * World-to-canvas transform: follow the COM, or fit everything in `bounds` (the whole walk,
+   * the ghost, the course) in a fixed world view that grows and never shrinks (no jitter).
+   */
+  transform(f, bounds) {
     const { width: w, height: h } = this.canvas;
     const L = this.L;
     let cx = f[L.x];
     let cy = f[L.y];
     let span = VIEW_SPAN;
     if (!this.options.follow) {
-      const b = traceBounds(trace, f[L.x], f[L.y]);
-      const v = this.fixedView ?? { ...b };
-      // Grow the fixed view to keep everything in sight, never shrink it (no jitter).
-      v.minX = Math.min(v.minX, b.minX); v.maxX = Math.max(v.maxX, b.maxX);
-      v.minY = Math.min(v.minY, b.minY); v.maxY = Math.max(v.maxY, b.maxY);
+      const v = this.fixedView ?? { ...bounds };
+      v.minX = Math.min(v.minX, bounds.minX); v.maxX = Math.max(v.maxX, bounds.maxX);
+      v.minY = Math.min(v.minY, bounds.minY); v.maxY = Math.max(v.maxY, bounds.maxY);
       this.fixedView = v;
       cx = (v.minX + v.maxX) / 2;
       cy = (v.minY + v.maxY) / 2;
-      span = Math.max(VIEW_SPAN, (v.maxX - v.minX + 14) * Math.min(w, h) / w, (v.maxY - v.minY + 14) * Math.min(w, h) / h);
+      span = Math.max(VIEW_SPAN, (v.maxX - v.minX + 2 * MARGIN) * Math.min(w, h) / w, (v.maxY - v.minY + 2 * MARGIN) * Math.min(w, h) / h);
     }
     const scale = Math.min(w, h) / span; // px per cm
     return { scale, ox: w / 2 - cx * scale, oy: h / 2 + cy * scale };
   }
 
-  draw(f, trace) {
+  /** World cm under a pointer at (clientX, clientY), through the last drawing's transform. */
+  toWorld(clientX, clientY) {
+    if (!this.last) return null;
+    const { T, dpr } = this.last;
+    const r = this.canvas.getBoundingClientRect();
+    const cx = (clientX - r.left - this.canvas.clientLeft) * dpr;
+    const cy = (clientY - r.top - this.canvas.clientTop) * dpr;
+    return { x: (cx - T.ox) / T.scale, y: (T.oy - cy) / T.scale };
+  }
+
+  /** Canvas CSS pixels per world cm in the last drawing. */
+  cssPerCm() {
+    return this.last ? this.last.T.scale / this.last.dpr : null;
+  }
+
+  /**
+   * Draw a scene: { main: {frame, trace}, ghost: null | {frame, trace, label},
+   * course: null | {points, arena, goal}, drag: null | {x0, y0, x1, y1 (client px), label} }.
+   */
+  draw(scene) {
     const dpr = fitCanvas(this.canvas);
     const ctx = this.ctx;
-    const P = this.options.contrast ? PALETTE.contrast : PALETTE.normal;
+    const o = this.options;
+    const P = o.contrast ? PALETTE.contrast : PALETTE.normal;
     const L = this.L;
     const { width: w, height: h } = this.canvas;
-    const T = this.transform(f, trace);
-    const X = (x) => T.ox + x * T.scale;
-    const Y = (y) => T.oy - y * T.scale;
-    const px = dpr * P.line;
-    const perDyn = PROPULSION_ARROW / this.options.propulsion; // cm of arrow per dyn
-    const force = (x, y, fx, fy, colour, width) => {
-      const len = Math.hypot(fx, fy) * perDyn;
-      const k = len > MAX_ARROW ? MAX_ARROW / len : 1;
-      arrow(ctx, X(x), Y(y), X(x + fx * perDyn * k), Y(y + fy * perDyn * k), colour, width);
+    const { main, ghost, course } = scene;
+    const T = this.transform(main.frame, o.follow ? null : sceneBounds(L, scene));
+    this.last = { T, dpr };
+    const V = {
+      X: (x) => T.ox + x * T.scale,
+      Y: (y) => T.oy - y * T.scale,
+      scale: T.scale, px: dpr * P.line, dpr, L,
     };
 
     ctx.fillStyle = P.bg;
     ctx.fillRect(0, 0, w, h);
     this.grid(ctx, T, P, w, h);
+    if (course) this.course(ctx, V, P, course);
 
-    // COM trace (bounded ring, oldest first).
-    if (trace.count > 1) {
-      ctx.strokeStyle = P.trace;
-      ctx.lineWidth = 2 * px;
-      ctx.setLineDash([6 * dpr, 4 * dpr]);
-      ctx.beginPath();
-      const start = (trace.head - trace.count + trace.capacity) % trace.capacity;
-      for (let k = 0; k < trace.count; k++) {
-        const i = (start + k) % trace.capacity;
-        const x = X(trace.points[2 * i]);
-        const y = Y(trace.points[2 * i + 1]);
-        if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
-      }
-      ctx.lineTo(X(f[L.x]), Y(f[L.y]));
-      ctx.stroke();
-      ctx.setLineDash([]);
-    }
+    const mainStyle = {
+      P, contrast: o.contrast, alpha: 1, limbLabels: true, forces: o.forces, loads: o.loads,
+      perDyn: PROPULSION_ARROW / o.propulsion, label: ghost ? 'model' : null,
+      traceStyle: (tag) => (tag === 0
+        ? { colour: P.trace, dash: [6, 4], width: 2 }
+        : { colour: tagColour(tag, o.contrast), dash: [], width: 3 }),
+    };
+    const ghostStyle = ghost && {
+      P, contrast: o.contrast, alpha: GHOST_ALPHA, limbLabels: false, forces: false, loads: false,
+      perDyn: mainStyle.perDyn, label: ghost.label, labelSide: -1,
+      traceStyle: () => ({ colour: P.ghost, dash: [2, 3], width: 2.5 }),
+    };
+    // Both traces under both bodies, the ghost under the model.
+    if (ghost) drawTrace(ctx, V, ghost.frame, ghost.trace, ghostStyle);
+    drawTrace(ctx, V, main.frame, main.trace, mainStyle);
+    if (ghost) drawBody(ctx, V, ghost.frame, ghostStyle);
+    drawBody(ctx, V, main.frame, mainStyle);
 
-    // Support polygon of the stance paws.
-    const n = f[L.supportCount];
-    if (n >= 2) {
-      ctx.beginPath();
-      for (let k = 0; k < n; k++) {
-        const x = X(f[L.support + 2 * k]);
-        const y = Y(f[L.support + 2 * k + 1]);
-        if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
-      }
-      ctx.closePath();
-      ctx.fillStyle = P.support;
-      if (n >= 3) ctx.fill();
-      ctx.strokeStyle = P.supportEdge;
-      ctx.lineWidth = 2 * px;
-      ctx.stroke();
-    }
-
-    const limb = (i, off) => L.limbs + i * L.limbStride + off;
-
-    // Body frame: the spine (rear, apex, front) and the shoulder and hip girdles.
-    ctx.strokeStyle = P.body;
-    ctx.lineCap = 'round';
-    ctx.lineWidth = 5 * px;
-    ctx.beginPath();
-    ctx.moveTo(X(f[L.spine]), Y(f[L.spine + 1]));
-    ctx.lineTo(X(f[L.spine + 2]), Y(f[L.spine + 3]));
-    ctx.lineTo(X(f[L.spine + 4]), Y(f[L.spine + 5]));
-    ctx.stroke();
-    ctx.lineWidth = 3 * px;
-    for (const [a, b] of [[0, 1], [2, 3]]) {
-      ctx.beginPath();
-      ctx.moveTo(X(f[limb(a, L.target)]), Y(f[limb(a, L.target) + 1]));
-      ctx.lineTo(X(f[limb(b, L.target)]), Y(f[limb(b, L.target) + 1]));
-      ctx.stroke();
-    }
-    // Head: a chevron ahead of the shoulders marks the front.
-    const fl = Math.hypot(f[L.spine + 4] - f[L.spine + 2], f[L.spine + 5] - f[L.spine + 3]) || 1;
-    const ux = (f[L.spine + 4] - f[L.spine + 2]) / fl;
-    const uy = (f[L.spine + 5] - f[L.spine + 3]) / fl;
-    const hx = f[L.spine + 4], hy = f[L.spine + 5];
-    ctx.beginPath();
-    ctx.moveTo(X(hx + 1.2 * ux), Y(hy + 1.2 * uy));
-    ctx.lineTo(X(hx - 0.5 * uy), Y(hy + 0.5 * ux));
-    ctx.lineTo(X(hx + 0.5 * uy), Y(hy - 0.5 * ux));
-    ctx.closePath();
-    ctx.fillStyle = P.body;
-    ctx.fill();
-
-    // Paws: filled on the ground, open at the swing target; shifted touchdown points marked.
-    const r = P.paw * T.scale;
-    for (let i = 0; i < 4; i++) {
-      const colour = P.limbs[LIMBS[i]];
-      const stance = f[limb(i, L.phase)] === 1;
-      const tx = f[limb(i, L.target)], ty = f[limb(i, L.target) + 1];
-      const dx = f[limb(i, L.touchdown)], dy = f[limb(i, L.touchdown) + 1];
-      if (Math.hypot(dx - tx, dy - ty) > 0.02) {
-        ctx.strokeStyle = P.shifted;
-        ctx.lineWidth = 2 * px;
-        diamond(ctx, X(dx), Y(dy), 0.8 * r);
-        ctx.beginPath();
-        ctx.moveTo(X(tx), Y(ty));
-        ctx.lineTo(X(dx), Y(dy));
-        ctx.stroke();
-      }
-      // Leg: from the limb's girdle corner to its paw.
-      const pxw = f[limb(i, L.paw)], pyw = f[limb(i, L.paw) + 1];
-      ctx.strokeStyle = colour;
-      ctx.lineWidth = 2.5 * px;
-      if (stance) {
-        ctx.beginPath();
-        ctx.moveTo(X(tx), Y(ty));
-        ctx.lineTo(X(pxw), Y(pyw));
-        ctx.stroke();
-      }
-      ctx.beginPath();
-      ctx.arc(X(pxw), Y(pyw), r, 0, 2 * Math.PI);
-      if (stance) {
-        ctx.fillStyle = colour;
-        ctx.fill();
-      }
-      ctx.lineWidth = 2.5 * px;
-      ctx.stroke();
-      this.label(ctx, LIMBS[i], X(pxw) + 1.3 * r, Y(pyw) - 1.3 * r, colour, dpr);
-      if (this.options.loads && stance) {
-        const load = f[limb(i, L.load)];
-        this.label(ctx, `${(load / 1000).toFixed(1)}k dyn`, X(pxw) + 1.3 * r, Y(pyw) + 2.2 * r, P.text, dpr);
-      }
-      if (this.options.forces && stance) {
-        // Propulsion (along the paw's displacement) and, on forelimbs, the lateral force.
-        const lx = f[limb(i, L.lateral)], ly = f[limb(i, L.lateral) + 1];
-        force(pxw, pyw, f[limb(i, L.force)] - lx, f[limb(i, L.force) + 1] - ly, P.force, 2.5 * px);
-        if (lx !== 0 || ly !== 0) force(pxw, pyw, lx, ly, P.lateral, 2.5 * px);
-      }
-    }
-
-    // COM, and the inverted-pendulum force in two-limb support.
-    const cx = X(f[L.x]), cy = Y(f[L.y]);
-    if (this.options.forces && (f[L.pendulum] !== 0 || f[L.pendulum + 1] !== 0)) {
-      force(f[L.x], f[L.y], f[L.pendulum], f[L.pendulum + 1], P.pendulum, 3 * px);
-    }
-    ctx.fillStyle = P.com;
-    ctx.strokeStyle = P.bg;
-    ctx.lineWidth = 2 * px;
-    ctx.beginPath();
-    ctx.arc(cx, cy, 0.55 * T.scale, 0, 2 * Math.PI);
-    ctx.fill();
-    ctx.stroke();
-
+    if (scene.drag) this.drag(ctx, P, scene.drag, dpr);
     this.scaleBar(ctx, T, P, w, h, dpr);
+  }
+
+  /** The course: arena walls, the path to follow (dashed) and the goal (a ringed cross). */
+  course(ctx, V, P, c) {
+    const { X, Y, px } = V;
+    ctx.save();
+    if (c.arena) {
+      ctx.strokeStyle = P.arena;
+      ctx.lineWidth = 3 * px;
+      polyline(ctx, c.arena, X, Y, true);
+    }
+    ctx.strokeStyle = P.course;
+    ctx.lineWidth = 1.5 * px;
+    ctx.setLineDash([10 * V.dpr, 6 * V.dpr]);
+    polyline(ctx, c.points, X, Y);
+    ctx.setLineDash([]);
+    if (c.goal) {
+      const gx = X(c.goal[0]), gy = Y(c.goal[1]);
+      const r = Math.max(8 * V.dpr, 0.9 * V.scale);
+      ctx.strokeStyle = P.goal;
+      ctx.lineWidth = 3 * px;
+      ctx.beginPath();
+      ctx.arc(gx, gy, r, 0, 2 * Math.PI);
+      ctx.moveTo(gx - 1.4 * r, gy); ctx.lineTo(gx + 1.4 * r, gy);
+      ctx.moveTo(gx, gy - 1.4 * r); ctx.lineTo(gx, gy + 1.4 * r);
+      ctx.stroke();
+      haloLabel(ctx, 'goal', gx + 1.5 * r, gy - 1.5 * r, P.goal, P.bg, V.dpr, this.options.contrast);
+    }
+    ctx.restore();
+  }
+
+  /** The push being dragged: an arrow from where the drag began to the pointer, with its impulse. */
+  drag(ctx, P, d, dpr) {
+    const r = this.canvas.getBoundingClientRect();
+    const at = (x, y) => [(x - r.left - this.canvas.clientLeft) * dpr, (y - r.top - this.canvas.clientTop) * dpr];
+    const [x0, y0] = at(d.x0, d.y0);
+    const [x1, y1] = at(d.x1, d.y1);
+    arrow(ctx, x0, y0, x1, y1, P.push, 4 * dpr * P.line);
+    if (d.label) haloLabel(ctx, d.label, x1 + 8 * dpr, y1 - 8 * dpr, P.push, P.bg, dpr, this.options.contrast);
   }
 
   grid(ctx, T, P, w, h) {
@@ -250,54 +218,27 @@ export class Renderer {
     ctx.lineTo(x + len, y);
     ctx.lineTo(x + len, y - 6 * dpr);
     ctx.stroke();
-    this.label(ctx, `${cm} cm (grid ${5} cm)`, x, y - 10 * dpr, P.text, dpr);
-  }
-
-  label(ctx, text, x, y, colour, dpr) {
-    ctx.font = `${Math.round((this.options.contrast ? 17 : 13) * dpr)}px system-ui, sans-serif`;
-    ctx.fillStyle = colour;
-    ctx.fillText(text, x, y);
+    label(ctx, `${cm} cm (grid ${5} cm)`, x, y - 10 * dpr, P.text, dpr, this.options.contrast);
   }
 }
 
-function traceBounds(trace, x, y) {
-  const b = { minX: x, maxX: x, minY: y, maxY: y };
-  for (let k = 0; k < trace.count; k++) {
-    const px = trace.points[2 * k];
-    const py = trace.points[2 * k + 1];
-    if (px < b.minX) b.minX = px; else if (px > b.maxX) b.maxX = px;
-    if (py < b.minY) b.minY = py; else if (py > b.maxY) b.maxY = py;
+/** Everything the whole-walk view must keep in sight: both animals, their traces, the course. */
+function sceneBounds(L, scene) {
+  const b = { minX: Infinity, maxX: -Infinity, minY: Infinity, maxY: -Infinity };
+  const add = (x, y) => {
+    if (x < b.minX) b.minX = x;
+    if (x > b.maxX) b.maxX = x;
+    if (y < b.minY) b.minY = y;
+    if (y > b.maxY) b.maxY = y;
+  };
+  for (const a of [scene.main, scene.ghost]) {
+    if (!a) continue;
+    add(a.frame[L.x], a.frame[L.y]);
+    for (let k = 0; k < a.trace.count; k++) add(a.trace.points[2 * k], a.trace.points[2 * k + 1]);
+  }
+  if (scene.course) {
+    for (const [x, y] of scene.course.points) add(x, y);
+    for (const [x, y] of scene.course.arena ?? []) add(x, y);
   }
   return b;
-}
-
-function diamond(ctx, x, y, r) {
-  ctx.beginPath();
-  ctx.moveTo(x, y - r);
-  ctx.lineTo(x + r, y);
-  ctx.lineTo(x, y + r);
-  ctx.lineTo(x - r, y);
-  ctx.closePath();
-  ctx.stroke();
-}
-
-function arrow(ctx, x0, y0, x1, y1, colour, width) {
-  const dx = x1 - x0, dy = y1 - y0;
-  const len = Math.hypot(dx, dy);
-  if (len < 2) return;
-  const ux = dx / len, uy = dy / len;
-  const head = Math.min(10 * width / 2.5, len * 0.4);
-  ctx.strokeStyle = colour;
-  ctx.fillStyle = colour;
-  ctx.lineWidth = width;
-  ctx.beginPath();
-  ctx.moveTo(x0, y0);
-  ctx.lineTo(x1 - ux * head * 0.8, y1 - uy * head * 0.8);
-  ctx.stroke();
-  ctx.beginPath();
-  ctx.moveTo(x1, y1);
-  ctx.lineTo(x1 - ux * head - uy * head * 0.5, y1 - uy * head + ux * head * 0.5);
-  ctx.lineTo(x1 - ux * head + uy * head * 0.5, y1 - uy * head - ux * head * 0.5);
-  ctx.closePath();
-  ctx.fill();
 }

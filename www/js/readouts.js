@@ -13,9 +13,15 @@ function set(id, text) {
   if (el.textContent !== text) el.textContent = text;
 }
 
-export function showReadout(r) {
+/** @param r the model's readout; @param pose {x, y, yaw} of the body now (from the frame) */
+export function showReadout(r, pose) {
   set('out-time', fmt(r.t, 2, 's'));
+  set('out-position', `${fmt(pose.x, 1, '')}, ${fmt(pose.y, 1, 'cm')}`);
+  // Degrees counterclockwise from the start's heading (the world x axis), as the grid shows it.
+  const deg = (pose.yaw * 180) / Math.PI;
+  set('out-heading', fmt(deg - 360 * Math.round(deg / 360), 0, '°'));
   set('out-stage', r.failure ? 'fallen' : r.stage);
+  set('out-mode', r.mode);
   set('out-speed', fmt(r.speed, 2, 'cm/s'));
   set('out-curvature', fmt(r.curvature, 3, '/cm'));
   const radius = r.radius === null || r.radius === undefined ? null : r.radius;

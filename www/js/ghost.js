@@ -1,0 +1,177 @@
+// The ghost: a copy of the live model forked at one moment (Simulation.fork), then run side by
+// side with its own controls or its own goal policy, drawn faded on the same canvas. It steps
+// in the same loop as the model, so both see the same simulated time.
+
+import { StateViews, namedControls } from './state.js';
+
+const $ = (id) => document.getElementById(id);
+const NAMES = {
+  propulsion: 'Propulsion',
+  bending: 'Bending',
+  'lateral-force': 'Lateral force',
+  'lateral-shift': 'Lateral shift',
+  'axial-shift': 'Axial shift',
+};
+
+export class Ghost {
+  /**
+   * @param {object} o memory, layout, rows (the controls' table rows), policies; getSim() ->
+   *   the live Simulation; steer (the SteerPanel, for the live goal); onChange() when the
+   *   ghost appears or goes
+   */
+  constructor(o) {
+    Object.assign(this, o);
+    this.sim = null;
+    this.views = new StateViews(o.memory, o.layout);
+    this.label = '';
+    this.inputs = {};
+    this.build();
+    $('ghost-policy').append(new Option('Same as the model (keep its course)', ''));
+    for (const p of this.policies) $('ghost-policy').append(new Option(p.name, p.id));
+    $('ghost-start').addEventListener('click', () => this.start());
+    $('ghost-remove').addEventListener('click', () => this.remove());
+    $('ghost-form').addEventListener('submit', (e) => {
+      e.preventDefault();
+      this.apply();
+    });
+    this.showGoalChoice(false);
+    this.show();
+  }
+
+  /** One number field per control, with the model's ranges (signed: negative turns right). */
+  build() {
+    const box = $('ghost-controls');
+    for (const row of this.rows) {
+      const id = `ghost-${row.name}`;
+      const field = document.createElement('div');
+      field.className = 'field';
+      const label = document.createElement('label');
+      label.htmlFor = id;
+      label.textContent = `${NAMES[row.name] ?? row.name} (${row.unit})`;
+      const input = document.createElement('input');
+      const edge = row.max_exclusive ? row.step : 0;
+      Object.assign(input, {
+        type: 'number', id, step: String(row.step), inputMode: 'decimal',
+        min: String(row.min < 0 ? row.min + edge : row.min), max: String(row.max - edge),
+      });
+      field.append(label, input);
+      box.append(field);
+      this.inputs[row.name] = input;
+    }
+  }
+
+  /** The policy choice only means something while the model follows a goal. */
+  showGoalChoice(goal) {
+    $('ghost-policy').disabled = !goal;
+    $('ghost-policy-field').classList.toggle('inactive', !goal);
+  }
+
+  start() {
+    this.remove();
+    const main = this.getSim();
+    const spec = this.steer.spec;
+    const policy = spec ? $('ghost-policy').value : '';
+    this.message('');
+    try {
+      if (policy && spec.course !== 'point') {
+        // A course is laid out from the pose at the moment it is set: lay the model's out
+        // again here, so that model and ghost start the same course from the same pose.
+        main.setGoal(spec);
+        this.steer.afterSet();
+      }
+      this.sim = main.fork();
+      if (policy) this.sim.setGoal({ ...spec, policy });
+    } catch (e) {
+      this.message(`The ghost could not start: ${e.message ?? e}`);
+      this.remove();
+      return;
+    }
+    const applied = namedControls(main.readout().applied);
+    for (const row of this.rows) this.inputs[row.name].value = String(+applied[row.name].toFixed(3));
+    const goal = policy || (spec && spec.policy);
+    this.label = goal ? `ghost: ${this.steer.policyName(goal)}` : 'ghost';
+    this.onChange();
+    this.show();
+  }
+
+  apply() {
+    if (!this.sim) return;
+    const c = {};
+    for (const row of this.rows) {
+      const text = this.inputs[row.name].value.trim();
+      c[row.name] = text === '' ? NaN : Number(text);
+      if (!Number.isFinite(c[row.name])) {
+        this.message(`Ghost ${row.name}: "${text}" is not a number.`);
+        return;
+      }
+    }
+    try {
+      this.sim.setControls(c);
+      this.message('');
+    } catch (e) {
+      this.message(`Ghost: ${e.message ?? e}`);
+    }
+  }
+
+  remove() {
+    if (!this.sim) return;
+    this.sim.free();
+    this.sim = null;
+    this.views = new StateViews(this.memory, this.layout);
+    this.onChange();
+    this.show();
+  }
+
+  advance(seconds) {
+    if (this.sim) this.sim.advance(seconds);
+  }
+
+  step() {
+    if (this.sim) this.sim.step();
+  }
+
+  /** What the renderer needs to draw the ghost, or null. */
+  scene() {
+    if (!this.sim) return null;
+    return { frame: this.views.frame(this.sim), trace: this.views.trace(this.sim), label: this.label };
+  }
+
+  message(text) {
+    $('ghost-message').textContent = text;
+    $('ghost-message').hidden = !text;
+  }
+
+  /** The ghost's own readouts (a few times a second). */
+  update() {
+    this.showGoalChoice(Boolean(this.steer.spec));
+    if (!this.sim) return;
+    const r = this.sim.readout();
+    const s = this.sim.steerStatus();
+    // While its controller drives it, the ghost's fields would only fight it.
+    const driven = Boolean(s);
+    for (const input of Object.values(this.inputs)) input.disabled = driven;
+    $('ghost-apply').disabled = driven;
+    // A value that rounds to zero reads 0, not -0.000.
+    const num = (x, d, unit) => (x === null || x === undefined ? '–' : `${(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x).toFixed(d)} ${unit}`);
+    let text = `running: t = ${r.t.toFixed(2)} s, speed ${num(r.speed, 2, 'cm/s')}, curvature ${num(r.curvature, 3, '/cm')}`;
+    if (s) {
+      text += `, ${s.configurationName}, progress ${(100 * s.progress).toFixed(0)} %`;
+      if (s.reached) text += `, goal reached in ${s.timeToGoal.toFixed(1)} s (path error ${s.pathErrorRms.toFixed(2)} cm RMS)`;
+    }
+    if (r.failure) text = `fell at t = ${r.failure.time.toFixed(2)} s: ${r.failure.text}`;
+    this.status(text);
+  }
+
+  status(text) {
+    const el = $('ghost-status');
+    if (el.textContent !== text) el.textContent = text;
+  }
+
+  show() {
+    const on = Boolean(this.sim);
+    $('ghost-remove').disabled = !on;
+    $('ghost-form').hidden = !on;
+    $('ghost-start').textContent = on ? 'Start a new ghost here' : 'Start ghost here';
+    if (!on) this.status('none');
+  }
+}
