@@ -4,9 +4,9 @@
 use crate::cli::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, Command, UsageError};
 use crate::cli_sweep::write_atomic;
 use crate::course::{CourseSpec, DEFAULT_RADIUS};
-use crate::params::{spec_by_name, Group, Params, TABLE};
+use crate::params::{spec_by_name, Group, ParamError, Params, TABLE};
 use crate::schedule::{self, Schedule};
-use crate::steer::{self, Policy, PolicyKind, DEFAULT_CRUISE};
+use crate::steer::{self, Policy, PolicyKind, TrajectoryPoint, DEFAULT_CRUISE};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, PartialEq)]
@@ -45,6 +45,26 @@ fn err(e: impl std::fmt::Display) -> UsageError {
     UsageError(e.to_string())
 }
 
+/// Options as (name, value), in order.
+type Options = Vec<(String, Option<String>)>;
+
+/// Scan the options of a command that runs the model: its own `opts`, then `extra` (the
+/// controls, where the command takes them) and the model options, which set the parameters.
+fn scan_with_model(args: &[String], opts: &[&str], known: &dyn Fn(&str) -> Option<Arg>, extra: &[String]) -> Result<(Options, Params), UsageError> {
+    let mut names: Vec<String> = opts.iter().map(|o| format!("--{o}")).collect();
+    names.extend(extra.iter().cloned());
+    names.extend(model_option_names());
+    let (pairs, _) = scan(args, known, &names, false)?;
+    let mut params = Params::default();
+    for (name, value) in &pairs {
+        if !opts.contains(&name.as_str()) {
+            apply_model_option(&mut params, name, value.as_deref().unwrap_or(""))?;
+        }
+    }
+    params.validate().map_err(err)?;
+    Ok((pairs, params))
+}
+
 const MAX_TIME_RANGE: &str = "(0, 10000] s";
 const YES_NO: &str = "yes | no";
 
@@ -59,17 +79,8 @@ pub fn parse_steer(args: &[String]) -> Result<Command, UsageError> {
         "trajectory" => Some(Arg::Value("a file path".into())),
         _ => model_option(name),
     };
-    let mut names: Vec<String> = opts.iter().map(|o| format!("--{o}")).collect();
-    names.extend(model_option_names());
-    let (pairs, _) = scan(args, &known, &names, false)?;
+    let (pairs, params) = scan_with_model(args, &opts, &known, &[])?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
-    let mut params = Params::default();
-    for (name, value) in &pairs {
-        if !opts.contains(&name.as_str()) {
-            apply_model_option(&mut params, name, value.as_deref().unwrap_or(""))?;
-        }
-    }
-    params.validate().map_err(err)?;
     let course = CourseSpec::parse(&get("course").ok_or_else(|| usage(format!("missing --course: valid values are {}", CourseSpec::NAMES)))?).map_err(err)?;
     let kind = PolicyKind::parse(&get("policy").unwrap_or_else(|| "paper".into())).map_err(err)?;
     let cruise = match get("cruise") {
@@ -146,18 +157,9 @@ pub fn parse_sequence(args: &[String]) -> Result<Command, UsageError> {
         "trajectory" => Some(Arg::Value("a file path".into())),
         _ => spec_by_name(name).filter(|p| p.name == name).map(|p| Arg::Value(p.range_text())).or_else(|| model_option(name)),
     };
-    let mut names: Vec<String> = opts.iter().map(|o| format!("--{o}")).collect();
-    names.extend(TABLE.iter().filter(|p| p.group == Group::Controls).map(|p| format!("--{}", p.name)));
-    names.extend(model_option_names());
-    let (pairs, _) = scan(args, &known, &names, false)?;
+    let controls: Vec<String> = TABLE.iter().filter(|p| p.group == Group::Controls).map(|p| format!("--{}", p.name)).collect();
+    let (pairs, params) = scan_with_model(args, &opts, &known, &controls)?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
-    let mut params = Params::default();
-    for (name, value) in &pairs {
-        if !opts.contains(&name.as_str()) {
-            apply_model_option(&mut params, name, value.as_deref().unwrap_or(""))?;
-        }
-    }
-    params.validate().map_err(err)?;
     let path = get("schedule").ok_or_else(|| usage("missing --schedule: valid form is a JSON file path".into()))?;
     let text = std::fs::read_to_string(&path).map_err(|e| usage(format!("cannot read --schedule '{path}': {e}")))?;
     let schedule = Schedule::from_json(&text, &params.body).map_err(|e| usage(format!("{path}: {e}")))?;
@@ -182,22 +184,27 @@ fn write_or_report(path: &Path, text: &str) -> i32 {
     }
 }
 
-pub fn steer(a: &SteerArgs) -> i32 {
-    let (report, traj) = match steer::run_course(&a.params, a.course, a.policy, a.max_time) {
+/// Print a run's JSON report and write its trajectory, if asked; the exit code.
+fn report<R: serde::Serialize>(run: Result<(R, Vec<TrajectoryPoint>), ParamError>, trajectory: Option<&Path>, steering: bool) -> i32 {
+    let (report, traj) = match run {
         Ok(r) => r,
         Err(e) => {
             eprintln!("quadturn: {e}");
             return 2;
         }
     };
-    if let Some(p) = &a.trajectory {
-        let code = write_or_report(p, &steer::trajectory_csv(&traj, true));
+    if let Some(p) = trajectory {
+        let code = write_or_report(p, &steer::trajectory_csv(&traj, steering));
         if code != 0 {
             return code;
         }
     }
     println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
     0
+}
+
+pub fn steer(a: &SteerArgs) -> i32 {
+    report(steer::run_course(&a.params, a.course, a.policy, a.max_time), a.trajectory.as_deref(), true)
 }
 
 pub fn steer_map(a: &MapArgs) -> i32 {
@@ -220,21 +227,7 @@ pub fn steer_map(a: &MapArgs) -> i32 {
 }
 
 pub fn sequence(a: &SequenceArgs) -> i32 {
-    let (report, traj) = match schedule::run(&a.params, &a.schedule, a.duration) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("quadturn: {e}");
-            return 2;
-        }
-    };
-    if let Some(p) = &a.trajectory {
-        let code = write_or_report(p, &steer::trajectory_csv(&traj, false));
-        if code != 0 {
-            return code;
-        }
-    }
-    println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
-    0
+    report(schedule::run(&a.params, &a.schedule, a.duration), a.trajectory.as_deref(), false)
 }
 
 /// Help lines for these commands.

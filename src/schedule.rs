@@ -494,19 +494,7 @@ pub fn run(params: &Params, schedule: &Schedule, duration: f64) -> Result<(Seque
         let c = runner.update(&sim);
         sim.apply_controls(c);
         sim.advance(h);
-        let s = sim.state();
-        traj.push(TrajectoryPoint {
-            t: sim.time(),
-            x: s.pos.x,
-            y: s.pos.y,
-            yaw: s.yaw,
-            speed: s.vel.length(),
-            progress: 0.0,
-            path_error: 0.0,
-            desired_curvature: 0.0,
-            tag: 0,
-            controls: *sim.controls(),
-        });
+        traj.push(TrajectoryPoint::of(&sim));
         ends.push((sim.time(), *sim.controls()));
     }
     runner.update(&sim);

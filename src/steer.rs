@@ -597,6 +597,25 @@ pub struct TrajectoryPoint {
     pub controls: Controls,
 }
 
+impl TrajectoryPoint {
+    /// The simulation's state now, without a pilot.
+    pub fn of(sim: &Simulation) -> TrajectoryPoint {
+        let s = sim.state();
+        TrajectoryPoint {
+            t: sim.time(),
+            x: s.pos.x,
+            y: s.pos.y,
+            yaw: s.yaw,
+            speed: s.vel.length(),
+            progress: 0.0,
+            path_error: 0.0,
+            desired_curvature: 0.0,
+            tag: 0,
+            controls: *sim.controls(),
+        }
+    }
+}
+
 /// Trajectory CSV; `steering` adds the pilot's columns (progress, path error, demand, configuration).
 pub fn trajectory_csv(points: &[TrajectoryPoint], steering: bool) -> String {
     let mut s = String::with_capacity(120 * points.len() + 200);
@@ -709,16 +728,11 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
             left_arena |= !(inside(&a, s.pos));
         }
         traj.push(TrajectoryPoint {
-            t: sim.time(),
-            x: s.pos.x,
-            y: s.pos.y,
-            yaw: s.yaw,
-            speed: s.vel.length(),
             progress: pilot.progress(&sim),
             path_error: if pilot.course.follow_path { pilot.tracker.error } else { 0.0 },
             desired_curvature: pilot.decision.map_or(0.0, |d| d.desired_curvature),
             tag: pilot.tag(),
-            controls: *sim.controls(),
+            ..TrajectoryPoint::of(&sim)
         });
     }
     let fell = sim.failure().is_some();
