@@ -17,7 +17,7 @@ use crate::limbs::{LimbEvent, Transition};
 use crate::params::{Controls, ParamError, Params};
 use crate::protocol::{Steering, CONTROL_PERIOD};
 use crate::sweep::{Cell, Strategy};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::sync::OnceLock;
 
@@ -66,6 +66,7 @@ impl Configuration {
     }
 }
 
+/// The configuration with this id (`bending`, `bending+lateral-force`, ...).
 pub fn configuration(id: &str) -> Option<&'static Configuration> {
     CONFIGURATIONS.iter().find(|c| c.id == id)
 }
@@ -79,7 +80,7 @@ pub const MAP_STEPS: usize = 40;
 pub const MARGIN_STEPS: usize = 2;
 
 /// Steady curvatures of one configuration at one propulsion.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MapRow {
     /// Straight-walking speed (cm/s).
     pub speed: f64,
@@ -88,7 +89,7 @@ pub struct MapRow {
 }
 
 /// The model's steady turns, measured by the paper's protocol.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TurningMap {
     pub propulsion: Vec<f64>,
     pub steps: usize,
