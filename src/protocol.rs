@@ -413,4 +413,20 @@ mod tests {
         }
         assert_eq!(last, -2.0);
     }
+
+    #[test]
+    fn each_control_slews_at_its_own_rate() {
+        let p = Params { controls: Controls { propulsion: 300.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let mut s = Steering::with_slew_times(&p, [2.0, 1.0, 2.0, 4.0, 4.0]);
+        let t = s.start_end() + 1.0;
+        s.hold(p.controls);
+        s.set_target(Controls { propulsion: 1000.0, bending: 1.0, lateral_force: 200.0, lateral_shift: 0.5, axial_shift: 0.0 });
+        let c = s.update(t, 0.01);
+        let range = |name: &str| TABLE.iter().find(|r| r.name == name).map(|r| r.max - r.min).unwrap();
+        assert!((c.propulsion - (300.0 + range("propulsion") * 0.01 / 2.0)).abs() < 1e-9);
+        assert!((c.bending - range("bending") * 0.01 / 1.0).abs() < 1e-12);
+        assert!((c.lateral_force - range("lateral-force") * 0.01 / 2.0).abs() < 1e-9);
+        assert!((c.lateral_shift - range("lateral-shift") * 0.01 / 4.0).abs() < 1e-12);
+        assert!((c.axial_shift - (1.0 - range("axial-shift") * 0.01 / 4.0)).abs() < 1e-12);
+    }
 }
