@@ -110,8 +110,6 @@ pub struct Course {
     pub curvature: Vec<f64>,
     /// Arena corners (cm), counter-clockwise, for the corner course.
     pub arena: Option<[DVec2; 4]>,
-    /// Whether the path itself is the task (path error counts), or only its end (point goal).
-    pub follow_path: bool,
 }
 
 /// Pieces of a path in the animal's starting frame (x forward, y left).
@@ -126,13 +124,13 @@ impl Course {
     pub fn new(spec: CourseSpec, pos: DVec2, heading: f64) -> Result<Course, ParamError> {
         spec.validate()?;
         let frame = |p: DVec2| pos + DVec2::from_angle(heading).rotate(p);
-        let (pieces, arena, follow) = match spec {
+        let (pieces, arena) = match spec {
             CourseSpec::Point { x, y } => {
                 let d = frame(DVec2::new(x, y)) - pos;
                 let n = ((d.length() / SAMPLE).ceil() as usize).max(1);
                 let points: Vec<DVec2> = (0..=n).map(|k| pos + d * (k as f64 / n as f64)).collect();
                 let curvature = vec![0.0; points.len()];
-                return Ok(Course { spec, points, curvature, arena: None, follow_path: false });
+                return Ok(Course { spec, points, curvature, arena: None });
             }
             CourseSpec::Corner => {
                 // Start 4 cm from the west wall, 8 cm from the south wall, heading east; turn
@@ -146,14 +144,12 @@ impl Course {
                 (
                     vec![Piece::Line(straight1), Piece::Arc(FRAC_PI_2 * CORNER_RADIUS, 1.0 / CORNER_RADIUS), Piece::Line(straight2)],
                     Some(arena),
-                    true,
                 )
             }
-            CourseSpec::Circle { radius } => (vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius)], None, true),
+            CourseSpec::Circle { radius } => (vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius)], None),
             CourseSpec::Eight { radius } => (
                 vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius), Piece::Arc(2.0 * PI * radius, -1.0 / radius)],
                 None,
-                true,
             ),
         };
         let (mut points, mut curvature) = (vec![frame(DVec2::ZERO)], vec![0.0]);
@@ -182,7 +178,12 @@ impl Course {
                 curvature.push(k);
             }
         }
-        Ok(Course { spec, points, curvature, arena, follow_path: follow })
+        Ok(Course { spec, points, curvature, arena })
+    }
+
+    /// Whether the path itself is the task (path error counts), or only its end (point goal).
+    pub fn follow_path(&self) -> bool {
+        !matches!(self.spec, CourseSpec::Point { .. })
     }
 
     /// Path length (cm).

@@ -318,13 +318,8 @@ impl Steering {
         Steering { target: params.controls, applied: params.controls.with_asymmetry_gain(0.0), start, slew_time: [SLEW_TIME; 5] }
     }
 
-    /// The same start, with controls that cross their range in these times (s, > 0; in the
-    /// order propulsion, bending, lateral force, lateral shift, axial shift).
-    pub fn with_slew_times(params: &Params, slew_time: [f64; 5]) -> Steering {
-        Steering { slew_time: slew_time.map(|t| t.max(1e-3)), ..Steering::new(params) }
-    }
-
-    /// Change how fast the controls follow their target (see `with_slew_times`).
+    /// Let the controls cross their range in these times (s, > 0; in the order propulsion,
+    /// bending, lateral force, lateral shift, axial shift).
     pub fn set_slew_times(&mut self, slew_time: [f64; 5]) {
         self.slew_time = slew_time.map(|t| t.max(1e-3));
     }
@@ -417,7 +412,8 @@ mod tests {
     #[test]
     fn each_control_slews_at_its_own_rate() {
         let p = Params { controls: Controls { propulsion: 300.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
-        let mut s = Steering::with_slew_times(&p, [2.0, 1.0, 2.0, 4.0, 4.0]);
+        let mut s = Steering::new(&p);
+        s.set_slew_times([2.0, 1.0, 2.0, 4.0, 4.0]);
         let t = s.start_end() + 1.0;
         s.hold(p.controls);
         s.set_target(Controls { propulsion: 1000.0, bending: 1.0, lateral_force: 200.0, lateral_shift: 0.5, axial_shift: 0.0 });

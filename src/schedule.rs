@@ -487,22 +487,20 @@ pub fn run(params: &Params, schedule: &Schedule, duration: f64) -> Result<(Seque
     check_duration(duration)?;
     let mut sim = Simulation::new(params)?;
     let mut runner = Runner::new(schedule.clone(), &sim);
-    let mut traj = Vec::new();
-    let mut ends = Vec::new();
+    let mut traj: Vec<TrajectoryPoint> = Vec::new();
     while sim.failure().is_none() && sim.time() < duration - 1e-9 {
         let h = runner.tick_length(sim.time(), params.numerics.dt, CONTROL_PERIOD.min(duration - sim.time()));
         let c = runner.update(&sim);
         sim.apply_controls(c);
         sim.advance(h);
         traj.push(TrajectoryPoint::of(&sim));
-        ends.push((sim.time(), *sim.controls()));
     }
     runner.update(&sim);
     let applied = runner.applied();
     let mut bounds: Vec<f64> = std::iter::once(0.0).chain(applied.iter().map(|a| a.applied_at)).collect();
     bounds.push(sim.time());
     bounds.dedup();
-    let controls_at = |t: f64| ends.iter().rev().find(|(u, _)| *u <= t + 1e-12).map_or(params.controls, |(_, c)| *c);
+    let controls_at = |t: f64| traj.iter().rev().find(|p| p.t <= t + 1e-12).map_or(params.controls, |p| p.controls);
     let segments = bounds
         .windows(2)
         .filter(|w| w[1] > w[0])

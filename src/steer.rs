@@ -384,12 +384,10 @@ const ANTICIPATE_BASE: f64 = 6.0;
 /// One decision of the pilot.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Decision {
-    pub t: f64,
     /// Index into CONFIGURATIONS.
     pub configuration: usize,
     /// Pure-pursuit curvature demand (1/cm, signed).
     pub desired_curvature: f64,
-    pub intensity: f64,
     pub controls: Controls,
 }
 
@@ -440,13 +438,13 @@ impl Pilot {
     }
 
     pub fn path_error_rms(&self) -> Option<f64> {
-        (self.course.follow_path && self.err_n > 0).then(|| (self.err_sq / self.err_n as f64).sqrt())
+        (self.course.follow_path() && self.err_n > 0).then(|| (self.err_sq / self.err_n as f64).sqrt())
     }
     pub fn path_error_max(&self) -> Option<f64> {
-        (self.course.follow_path && self.err_n > 0).then_some(self.err_max)
+        (self.course.follow_path() && self.err_n > 0).then_some(self.err_max)
     }
     pub fn progress(&self, sim: &Simulation) -> f64 {
-        if self.course.follow_path {
+        if self.course.follow_path() {
             self.tracker.progress(&self.course)
         } else {
             let total = self.course.points[0].distance(self.course.end());
@@ -463,7 +461,7 @@ impl Pilot {
         }
         let pos = sim.state().pos;
         self.tracker.update(&self.course, pos);
-        if self.course.follow_path {
+        if self.course.follow_path() {
             self.err_sq += self.tracker.error * self.tracker.error;
             self.err_n += 1;
             self.err_max = self.err_max.max(self.tracker.error);
@@ -472,7 +470,7 @@ impl Pilot {
             self.time_in[d.configuration] += h;
         }
         let t = sim.time();
-        let done = if self.course.follow_path {
+        let done = if self.course.follow_path() {
             self.tracker.past_end.then(|| pos.distance(self.course.end()) <= GOAL_RADIUS)
         } else {
             (pos.distance(self.course.end()) <= GOAL_RADIUS).then_some(true)
@@ -512,15 +510,15 @@ impl Pilot {
         let travel = speed * PREDICTION;
         let turning = if speed > 1e-6 { s.omega / speed } else { 0.0 };
         let (pos, yaw) = along_arc(s.pos, s.yaw, turning, travel);
-        let ip = if self.course.follow_path { self.course.nearest_from(i, pos) } else { i };
-        let target = if self.course.follow_path { self.course.point_ahead(ip, look) } else { self.course.end() };
+        let ip = if self.course.follow_path() { self.course.nearest_from(i, pos) } else { i };
+        let target = if self.course.follow_path() { self.course.point_ahead(ip, look) } else { self.course.end() };
         let to = target - pos;
         let alpha = wrap(to.y.atan2(to.x) - yaw);
         let dist = to.length().max(1e-6).min(look);
         let policy = &self.policy;
         // Behind the animal, pure pursuit asks for little; turn as sharply as it can instead.
         let wanted = if alpha.abs() > std::f64::consts::FRAC_PI_2 { f64::INFINITY } else { 2.0 * alpha.sin().abs() / dist };
-        let ahead = if self.course.follow_path {
+        let ahead = if self.course.follow_path() {
             self.course.curvature_ahead(i, ANTICIPATE_BASE + ANTICIPATE_TIME * speed)
         } else {
             0.0
@@ -532,7 +530,7 @@ impl Pilot {
         let current = self.decision.map(|d| d.configuration);
         let c = choose_configuration(map, &policy.kind, f0, kappa, current);
         let t = map.intensity(c, f0, kappa);
-        Decision { t: sim.time(), configuration: c, desired_curvature: sign * kappa, intensity: t, controls: CONFIGURATIONS[c].controls(f0, t, sign) }
+        Decision { configuration: c, desired_curvature: sign * kappa, controls: CONFIGURATIONS[c].controls(f0, t, sign) }
     }
 }
 
@@ -696,7 +694,8 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
     let first = policy.kind.candidates(map, policy.cruise)[0];
     let params = Params { controls: CONFIGURATIONS[first].controls(policy.cruise, 0.0, 1.0), ..*base };
     let mut sim = Simulation::with_start(&params, 1.0)?;
-    let mut steering = Steering::with_slew_times(&params, PILOT_SLEW_TIMES);
+    let mut steering = Steering::new(&params);
+    steering.set_slew_times(PILOT_SLEW_TIMES);
     // The start walks straight until the gait has settled; the course begins where it ends.
     while sim.failure().is_none() && sim.time() < steering.start_end() - 1e-9 {
         let h = CONTROL_PERIOD.min(steering.start_end() - sim.time());
@@ -730,7 +729,7 @@ pub fn run_course(base: &Params, spec: CourseSpec, policy: Policy, max_time: Opt
         }
         traj.push(TrajectoryPoint {
             progress: pilot.progress(&sim),
-            path_error: if pilot.course.follow_path { pilot.tracker.error } else { 0.0 },
+            path_error: if pilot.course.follow_path() { pilot.tracker.error } else { 0.0 },
             desired_curvature: pilot.decision.map_or(0.0, |d| d.desired_curvature),
             tag: pilot.tag(),
             ..TrajectoryPoint::of(&sim)

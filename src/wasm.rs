@@ -761,7 +761,7 @@ impl Simulation {
             tag: p.tag(),
             desired_curvature: p.decision.map(|d| d.desired_curvature),
             progress: p.progress(&self.sim),
-            path_error: p.course.follow_path.then_some(p.tracker.error),
+            path_error: p.course.follow_path().then_some(p.tracker.error),
             reached: p.finished.is_some_and(|f| f.1),
             finished: p.finished.is_some(),
             time_to_goal: p.finished.filter(|f| f.1).map(|f| f.0 - p.started),

@@ -21,14 +21,19 @@ const STOPS = [
   [253, 231, 37],
 ];
 
+/** The colour at position x (0 to stops.length - 1) between `stops`, as [r, g, b]. */
+function between(stops, x) {
+  const i = Math.min(stops.length - 2, Math.floor(x));
+  const f = x - i;
+  const a = stops[i];
+  const b = stops[i + 1];
+  return [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * f));
+}
+
 /** The colour at t in [0, 1] (clamped; NaN gives the low end) as [r, g, b], 0 to 255. */
 export function viridis(t) {
-  const x = Number.isFinite(t) ? Math.min(1, Math.max(0, t)) * (STOPS.length - 1) : 0;
-  const i = Math.min(STOPS.length - 2, Math.floor(x));
-  const f = x - i;
-  const a = STOPS[i];
-  const b = STOPS[i + 1];
-  return [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * f));
+  const x = Number.isFinite(t) ? Math.min(1, Math.max(0, t)) : 0;
+  return between(STOPS, x * (STOPS.length - 1));
 }
 
 // ColorBrewer's RdBu, 11 classes, from -1 (blue: right turns) to +1 (red: left turns); the
@@ -50,12 +55,7 @@ const DIVERGING = [
 /** The colour at x in [-1, 1] (clamped; NaN gives the white centre) as [r, g, b], 0 to 255. */
 export function diverging(x) {
   const v = Number.isFinite(x) ? Math.min(1, Math.max(-1, x)) : 0;
-  const f = ((v + 1) / 2) * (DIVERGING.length - 1);
-  const i = Math.min(DIVERGING.length - 2, Math.floor(f));
-  const w = f - i;
-  const a = DIVERGING[i];
-  const b = DIVERGING[i + 1];
-  return [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * w));
+  return between(DIVERGING, ((v + 1) / 2) * (DIVERGING.length - 1));
 }
 
 /** A CSS colour for [r, g, b]. */
