@@ -31,7 +31,7 @@ fn main() {
     println!("standard run: propulsion 330 dyn, lateral force 100 dyn, axial shift 1 cm, 10 s simulated");
     println!("{:>10} {:>12} {:>14} {:>8} {:>8} {:>13} {:>12}", "dt (s)", "median (ms)", "x real time", "steps", "events", "trial steps", "curvature");
     for dt in [p.numerics.dt, p.numerics.dt / 2.0, p.numerics.dt / 4.0] {
-        let q = Params { numerics: quadturn::params::Numerics { dt }, ..p };
+        let q = Params { numerics: quadturn::model::params::Numerics { dt }, ..p };
         let (t, o) = time_runs(&q, &protocol, reps);
         let s = o.stats;
         println!(

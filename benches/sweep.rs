@@ -2,9 +2,9 @@
 //! 34-1350 dyn x intensity 0 to the paper's maximum, no axial shift) and of the Fig.-7 panels
 //! (with axial shift), on every core; medians of 5 runs in one process.
 
-use quadturn::figures::{FIG7_AXIAL, PROPULSION};
-use quadturn::params::Params;
-use quadturn::sweep::{self, linspace, Kind, Strategy, SweepSpec};
+use quadturn::experiments::figures::{FIG7_AXIAL, PROPULSION};
+use quadturn::model::params::Params;
+use quadturn::experiments::sweep::{self, linspace, Kind, Strategy, SweepSpec};
 use std::time::Instant;
 
 fn median(mut v: Vec<f64>) -> f64 {

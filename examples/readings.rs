@@ -3,7 +3,7 @@
 //!
 //!     cargo run --release --example readings
 
-use quadturn::params::{BendingCom, BendingFrame, DisplacementReference, Variant};
+use quadturn::model::params::{BendingCom, BendingFrame, DisplacementReference, Variant};
 use quadturn::{run, Params, Protocol};
 
 /// Largest stable curvature over 20 intensities, with the intensity and duty ratios there.

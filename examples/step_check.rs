@@ -27,7 +27,7 @@ fn main() {
                         _ => p.controls.lateral_shift = 0.6 * x,
                     }
                     let protocol = Protocol::for_params(&p);
-                    let at = |dt: f64| run(&Params { numerics: quadturn::params::Numerics { dt }, ..p }, &protocol).unwrap();
+                    let at = |dt: f64| run(&Params { numerics: quadturn::model::params::Numerics { dt }, ..p }, &protocol).unwrap();
                     let (a1, a2) = (at(coarse), at(fine));
                     total += 1;
                     let label = format!("{strategy} {} F0 {f0} a {a}", x);

@@ -1,7 +1,7 @@
 //! The paper's qualitative claims that this implementation reproduces (docs/REPRODUCTION.md),
 //! asserted on small grids so that a change that breaks one fails CI.
 
-use quadturn::sweep::{run_group, Cell, CellResult, Strategy};
+use quadturn::experiments::sweep::{run_group, Cell, CellResult, Strategy};
 use quadturn::{Controls, Params};
 
 #[cfg(target_arch = "wasm32")]

@@ -2,26 +2,29 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
-use quadturn::course::CourseSpec;
-use quadturn::schedule::{self, Schedule};
-use quadturn::steer::{self, map_row, run_course, turning_map, Ending, Policy, PolicyKind, CONFIGURATIONS};
-use quadturn::sweep::Strategy;
+use quadturn::steering::course::CourseSpec;
+use quadturn::steering::schedule::{self, Schedule};
+use quadturn::steering::configuration::CONFIGURATIONS;
+use quadturn::steering::course_run::{run_course, Ending};
+use quadturn::steering::policy::{Policy, PolicyKind, DEFAULT_CRUISE};
+use quadturn::steering::turning_map::{map_row, turning_map, MAP_PROPULSION};
+use quadturn::model::strategy::Strategy;
 use quadturn::{Controls, Params, Simulation};
 
 fn policy(id: &str) -> Policy {
-    Policy::new(PolicyKind::parse(id).unwrap(), steer::DEFAULT_CRUISE, None).unwrap()
+    Policy::new(PolicyKind::parse(id).unwrap(), DEFAULT_CRUISE, None).unwrap()
 }
 
 #[test]
 fn shipped_turning_map_is_what_the_model_measures() {
     let map = turning_map();
-    assert_eq!(map.propulsion, steer::MAP_PROPULSION.to_vec());
+    assert_eq!(map.propulsion, MAP_PROPULSION.to_vec());
     assert_eq!(map.rows.len(), CONFIGURATIONS.len());
     // Two rows per configuration, measured again: bit for bit the shipped ones.
     for (c, conf) in CONFIGURATIONS.iter().enumerate() {
         for j in [c % 13, 6 + c] {
             let fresh = map_row(&Params::default(), conf, map.propulsion[j], map.steps).unwrap();
-            assert_eq!(fresh, map.rows[c][j], "{} at {} dyn: run `quadturn steer-map --out src/turning_map.json`", conf.id, map.propulsion[j]);
+            assert_eq!(fresh, map.rows[c][j], "{} at {} dyn: run `quadturn steer-map --out src/steering/turning_map_data.rs`", conf.id, map.propulsion[j]);
         }
     }
 }
@@ -59,14 +62,14 @@ fn speed_dependent_and_best_policies_walk_every_course_without_falling() {
 #[test]
 fn the_pilot_slows_for_the_corner_and_speeds_up_after() {
     let (r, traj) = run_course(&Params::default(), CourseSpec::Corner, policy("paper"), None).unwrap();
-    assert!(r.min_propulsion < 0.7 * steer::DEFAULT_CRUISE, "{}", r.min_propulsion);
+    assert!(r.min_propulsion < 0.7 * DEFAULT_CRUISE, "{}", r.min_propulsion);
     let slowest = traj.iter().position(|p| p.controls.propulsion == r.min_propulsion).unwrap();
-    assert!(traj[slowest..].iter().any(|p| p.controls.propulsion == steer::DEFAULT_CRUISE), "speeds up again");
+    assert!(traj[slowest..].iter().any(|p| p.controls.propulsion == DEFAULT_CRUISE), "speeds up again");
     // The paper's policy switches strategy with speed: lateral force in the corner, lateral shift
     // at cruise speed.
     assert!(r.configuration_time.contains_key("lateral-force") && r.configuration_time.contains_key("lateral-shift"), "{:?}", r.configuration_time);
     // Without speed adaptation at cruise speed, bending alone cannot follow the course.
-    let fixed = Policy::new(PolicyKind::Fixed(Strategy::Bending), steer::DEFAULT_CRUISE, None).unwrap();
+    let fixed = Policy::new(PolicyKind::Fixed(Strategy::Bending), DEFAULT_CRUISE, None).unwrap();
     assert!(!fixed.adapt_speed);
     let (b, _) = run_course(&Params::default(), CourseSpec::Circle { radius: 10.0 }, fixed, None).unwrap();
     assert_ne!(b.ending, Ending::Reached, "{b:?}");

@@ -2,12 +2,12 @@
 //! future work (lateral force against lateral shift), as SVG (plotters) with the data behind
 //! each as CSV, and an index with captions that say what was run.
 
-use crate::cli_sweep::{write_atomic, Progress};
-use crate::geometry::Limb;
-use crate::limbs::Transition;
-use crate::params::{Controls, Params};
-use crate::protocol::{self, Protocol};
-use crate::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
+use crate::output::{write_atomic, Progress};
+use crate::model::geometry::Limb;
+use crate::model::limbs::Transition;
+use crate::model::params::{Controls, Params};
+use crate::model::protocol::{self, Protocol};
+use crate::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
 use std::fmt::Write as _;
@@ -783,7 +783,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sweep::Cell;
+    use crate::experiments::sweep::Cell;
 
     fn cell(f0: f64, s: f64, t: f64, k: Option<f64>) -> CellResult {
         CellResult {

@@ -2,13 +2,11 @@
 //! written whole or not at all (results are kept in memory, written to a temporary file and
 //! renamed, so an interrupted run leaves no half-written file).
 
-use crate::cli::{parse_number, UsageError};
-use crate::params::Params;
-use crate::sweep::{self, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER};
-use std::io::Write as _;
+use super::args::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use crate::model::params::Params;
+use crate::experiments::sweep::{self, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER};
+use crate::output::{write_atomic, Progress};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
-use std::time::Instant;
 
 #[derive(Debug, PartialEq)]
 pub struct SweepArgs {
@@ -47,11 +45,11 @@ fn range(name: &str, text: &str) -> Result<Vec<f64>, UsageError> {
     sweep::parse_range(name, text).map_err(|_| usage(format!("invalid {name} = '{text}': valid form is {RANGE_FORM} with N from 1 to 1000")))
 }
 
-pub fn parse_sweep(args: &[String]) -> Result<crate::cli::Command, UsageError> {
+pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     let value_opts = ["strategy", "pair", "opposed", "propulsion", "intensity", "t", "s", "axial-shift", "shard", "out"];
     let known = |name: &str| {
         if value_opts.contains(&name) {
-            Some(crate::cli::Arg::Value(match name {
+            Some(Arg::Value(match name {
                 "strategy" => "bending | lateral-force | lateral-shift".into(),
                 "pair" => PAIR_FORM.into(),
                 "opposed" => OPPOSED_FORM.into(),
@@ -61,18 +59,18 @@ pub fn parse_sweep(args: &[String]) -> Result<crate::cli::Command, UsageError> {
                 _ => RANGE_FORM.into(),
             }))
         } else {
-            crate::cli::model_option(name)
+            model_option(name)
         }
     };
     let mut names: Vec<String> = value_opts.iter().map(|n| format!("--{n}")).collect();
-    names.extend(crate::cli::model_option_names());
-    let (pairs, _) = crate::cli::scan(args, &known, &names, false)?;
+    names.extend(model_option_names());
+    let (pairs, _) = scan(args, &known, &names, false)?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
     let need = |n: &str, form: &str| get(n).ok_or_else(|| usage(format!("missing --{n}: valid form is {form}")));
     let mut base = Params::default();
     for (name, value) in &pairs {
         if !value_opts.contains(&name.as_str()) {
-            crate::cli::apply_model_option(&mut base, name, value.as_deref().unwrap_or(""))?;
+            apply_model_option(&mut base, name, value.as_deref().unwrap_or(""))?;
         }
     }
     let two = |name: &str, form: &str| -> Result<Option<(Strategy, Strategy)>, UsageError> {
@@ -128,26 +126,26 @@ pub fn parse_sweep(args: &[String]) -> Result<crate::cli::Command, UsageError> {
     let out = PathBuf::from(need("out", "a file path")?);
     let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift, base };
     spec.validate().map_err(|e| usage(e.to_string()))?;
-    Ok(crate::cli::Command::Sweep(SweepArgs { spec, shard, out }))
+    Ok(SweepArgs { spec, shard, out })
 }
 
-pub fn parse_merge(args: &[String]) -> Result<crate::cli::Command, UsageError> {
-    let known = |name: &str| (name == "out").then(|| crate::cli::Arg::Value("a file path".into()));
-    let (pairs, inputs) = crate::cli::scan(args, &known, &["--out".into()], true)?;
+pub fn parse_merge(args: &[String]) -> Result<MergeArgs, UsageError> {
+    let known = |name: &str| (name == "out").then(|| Arg::Value("a file path".into()));
+    let (pairs, inputs) = scan(args, &known, &["--out".into()], true)?;
     let out = pairs.into_iter().find_map(|(_, v)| v).ok_or_else(|| usage("missing --out: valid form is a file path".into()))?;
     if inputs.is_empty() {
         return Err(usage("missing shard files: give the outputs of `quadturn sweep --shard K/N` to merge".into()));
     }
-    Ok(crate::cli::Command::Merge(MergeArgs { out: PathBuf::from(out), inputs: inputs.into_iter().map(PathBuf::from).collect() }))
+    Ok(MergeArgs { out: PathBuf::from(out), inputs: inputs.into_iter().map(PathBuf::from).collect() })
 }
 
-pub fn parse_figures(args: &[String]) -> Result<crate::cli::Command, UsageError> {
+pub fn parse_figures(args: &[String]) -> Result<FiguresArgs, UsageError> {
     let known = |name: &str| match name {
-        "out" => Some(crate::cli::Arg::Value("a directory".into())),
-        "grid" => Some(crate::cli::Arg::Value("[4, 100] cells per side".into())),
+        "out" => Some(Arg::Value("a directory".into())),
+        "grid" => Some(Arg::Value("[4, 100] cells per side".into())),
         _ => None,
     };
-    let (pairs, _) = crate::cli::scan(args, &known, &["--out".into(), "--grid".into()], false)?;
+    let (pairs, _) = scan(args, &known, &["--out".into(), "--grid".into()], false)?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
     let out = get("out").ok_or_else(|| usage("missing --out: valid form is a directory".into()))?;
     let grid = match get("grid") {
@@ -160,56 +158,7 @@ pub fn parse_figures(args: &[String]) -> Result<crate::cli::Command, UsageError>
             g as usize
         }
     };
-    Ok(crate::cli::Command::Figures(FiguresArgs { out: PathBuf::from(out), grid }))
-}
-
-/// A progress line on stderr, at most five times a second, with the time left.
-pub struct Progress {
-    label: String,
-    start: Instant,
-    last: Mutex<Instant>,
-}
-
-impl Progress {
-    pub fn new(label: &str) -> Progress {
-        let now = Instant::now();
-        Progress { label: label.to_string(), start: now, last: Mutex::new(now) }
-    }
-
-    pub fn update(&self, done: usize, total: usize) {
-        let Ok(mut last) = self.last.lock() else { return };
-        if done < total && last.elapsed().as_secs_f64() < 0.2 {
-            return;
-        }
-        *last = Instant::now();
-        let elapsed = self.start.elapsed().as_secs_f64();
-        let left = if done > 0 { elapsed * (total - done) as f64 / done as f64 } else { f64::NAN };
-        let width = 30;
-        let filled = (width * done).checked_div(total).unwrap_or(width).min(width);
-        let bar: String = "#".repeat(filled) + &"-".repeat(width - filled);
-        let mut err = std::io::stderr().lock();
-        let _ = write!(
-            err,
-            "\r{} [{bar}] {done}/{total} cells, {elapsed:.1} s, {} left ",
-            self.label,
-            if left.is_finite() { format!("about {left:.1} s") } else { "?".into() }
-        );
-        if done >= total {
-            let _ = writeln!(err);
-        }
-    }
-}
-
-/// Write `text` to `path` whole: a temporary file beside it, then a rename.
-pub fn write_atomic(path: &Path, text: &str) -> std::io::Result<()> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
-    let result = std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, path));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    Ok(FiguresArgs { out: PathBuf::from(out), grid })
 }
 
 fn is_json(path: &Path) -> bool {
@@ -319,7 +268,7 @@ pub fn merge(a: &MergeArgs) -> i32 {
 }
 
 pub fn figures(a: &FiguresArgs) -> i32 {
-    match crate::figures::generate(&a.out, a.grid) {
+    match crate::experiments::figures::generate(&a.out, a.grid) {
         Ok(report) => {
             eprintln!("{report}");
             0

@@ -1,7 +1,7 @@
 //! The rhythm generators: each limb is a two-state machine (stance, swing) switched by load,
 //! extension and loss-of-balance feedback (Methods: Stance-to-swing and Swing-to-stance).
 
-use crate::geometry::Limb;
+use crate::model::geometry::Limb;
 use glam::DVec2;
 use serde::Serialize;
 

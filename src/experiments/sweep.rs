@@ -6,68 +6,13 @@
 //! them (the asymmetry is still zero), so a cell's result is bit for bit what `protocol::run`
 //! gives alone.
 
-use crate::dynamics::FailureReason;
-use crate::params::{spec, Controls, ParamError, ParamId, Params};
-use crate::protocol::{self, Outcome, Protocol};
+use crate::model::dynamics::FailureReason;
+use crate::model::metrics::steady_curvature;
+use crate::model::params::{Controls, ParamError, Params};
+use crate::model::protocol::{self, Outcome};
+pub use crate::model::strategy::Strategy;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
-
-/// A turning strategy, with the paper's maximum (Combining strategies: "2 rad for body bending,
-/// 500 dyn for lateral force, and 1 cm for lateral shift").
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Strategy {
-    Bending,
-    LateralForce,
-    LateralShift,
-}
-
-impl Strategy {
-    pub const ALL: [Strategy; 3] = [Strategy::Bending, Strategy::LateralForce, Strategy::LateralShift];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Strategy::Bending => "bending",
-            Strategy::LateralForce => "lateral-force",
-            Strategy::LateralShift => "lateral-shift",
-        }
-    }
-    pub fn title(self) -> &'static str {
-        match self {
-            Strategy::Bending => "Body bending",
-            Strategy::LateralForce => "Lateral force",
-            Strategy::LateralShift => "Lateral shift",
-        }
-    }
-    pub fn parse(s: &str) -> Option<Strategy> {
-        Strategy::ALL.into_iter().find(|x| x.name() == s)
-    }
-    fn id(self) -> ParamId {
-        match self {
-            Strategy::Bending => ParamId::Bending,
-            Strategy::LateralForce => ParamId::LateralForce,
-            Strategy::LateralShift => ParamId::LateralShift,
-        }
-    }
-    pub fn unit(self) -> &'static str {
-        spec(self.id()).unit
-    }
-    /// The paper's maximum magnitude. Lateral shift's 1 cm equals h, where the inner limbs would
-    /// reach the midline (invalid), so 0.99 cm stands in for it.
-    pub fn max(self) -> f64 {
-        match self {
-            Strategy::Bending => 2.0,
-            Strategy::LateralForce => 500.0,
-            Strategy::LateralShift => 0.99,
-        }
-    }
-    /// The controls with this strategy's magnitude set to `value`.
-    pub fn apply(self, c: &mut Controls, value: f64) {
-        let mut p = Params { controls: *c, ..Params::default() };
-        p.set(self.id(), value);
-        *c = p.controls;
-    }
-}
 
 /// What a sweep varies besides propulsion and axial shift.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -146,19 +91,10 @@ pub struct CellResult {
     pub duty_ratio_hind: Option<f64>,
 }
 
-/// A steady turn repeats stride after stride: its stride-to-stride curvature spread is at most
-/// `STEADY_RELATIVE` of the curvature plus `STEADY_ABSOLUTE` (1/cm). Runs that stay up but
-/// wander (docs/MODEL.md, MODEL-NOTES "Fragility") do not count toward a largest curvature.
-pub const STEADY_RELATIVE: f64 = 0.2;
-pub const STEADY_ABSOLUTE: f64 = 0.005;
-
 impl CellResult {
-    /// Stable and steady, with its curvature.
+    /// Stable and steady (`metrics::steady_curvature`), with its curvature.
     pub fn steady_curvature(&self) -> Option<f64> {
-        match (self.stable, self.curvature, self.curvature_spread) {
-            (true, Some(k), Some(sd)) if sd <= STEADY_RELATIVE * k.abs() + STEADY_ABSOLUTE => Some(k),
-            _ => None,
-        }
+        steady_curvature(self.stable, self.curvature, self.curvature_spread)
     }
 
     fn new(cell: Cell, o: &Outcome) -> CellResult {
@@ -266,30 +202,12 @@ fn check_unit(name: &str, v: f64) -> Result<(), ParamError> {
     }
 }
 
-/// Run cells that share propulsion and axial shift, with one warm-up for all of them. The
-/// protocol is the default one for their propulsion and axial shift.
+/// Run cells that share propulsion and axial shift, with one warm-up for all of them
+/// (`protocol::run_shared`), each under the default protocol.
 pub fn run_group(base: &Params, cells: &[Cell]) -> Result<Vec<CellResult>, ParamError> {
-    let Some(first) = cells.first() else { return Ok(Vec::new()) };
-    let params = |c: &Cell| Params { controls: c.controls, ..*base };
-    let p0 = params(first);
-    let proto = Protocol::for_params(&p0);
-    let mut results = Vec::with_capacity(cells.len());
-    // The warm-up depends on the turn direction's stagger: cells turning right get their own.
-    let mut warm: [Option<protocol::WarmedUp>; 2] = [None, None];
-    for c in cells {
-        let p = params(c);
-        p.validate()?;
-        if p.controls.propulsion != p0.controls.propulsion || p.controls.axial_shift != p0.controls.axial_shift {
-            return Err(ParamError::new("propulsion", p.controls.propulsion, "one propulsion and axial shift per group".into()));
-        }
-        let side = usize::from(p.controls.turn_sign() < 0.0);
-        let w = match &warm[side] {
-            Some(w) => w,
-            None => warm[side].insert(protocol::warm_up(&p, &proto)?),
-        };
-        results.push(CellResult::new(*c, &protocol::finish(w.clone(), &p, &proto)));
-    }
-    Ok(results)
+    let controls: Vec<Controls> = cells.iter().map(|c| c.controls).collect();
+    let outcomes = protocol::run_shared(base, &controls)?;
+    Ok(cells.iter().zip(&outcomes).map(|(c, o)| CellResult::new(*c, o)).collect())
 }
 
 /// Which cells belong to shard `k` of `n` (1-based): every n-th cell, so that each shard gets
@@ -393,6 +311,7 @@ pub fn to_csv(results: &[CellResult]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::protocol::Protocol;
 
     fn spec(kind: Kind) -> SweepSpec {
         SweepSpec {

@@ -1,8 +1,8 @@
 //! Measures of a run: Menger curvature, speed, stride frequency, duty factors and their
 //! inner/outer ratios (Methods: Calculation of turning curvature; Results: Fig. 10).
 
-use crate::geometry::Limb;
-use crate::limbs::{LimbEvent, Transition};
+use crate::model::geometry::Limb;
+use crate::model::limbs::{LimbEvent, Transition};
 use glam::DVec2;
 
 /// Signed Menger curvature of three points (1/cm): 1/R of their circumcircle, positive when
@@ -109,6 +109,20 @@ pub fn recent(events: &[LimbEvent], reference: Limb, strides: usize) -> Option<W
         return None;
     }
     measure_window(events, reference, tds[tds.len() - strides - 1], tds[tds.len() - 1])
+}
+
+/// A steady turn repeats stride after stride: its stride-to-stride curvature spread is at most
+/// `STEADY_RELATIVE` of the curvature plus `STEADY_ABSOLUTE` (1/cm). Runs that stay up but
+/// wander (docs/MODEL.md, MODEL-NOTES "Fragility") do not count toward a largest curvature.
+pub const STEADY_RELATIVE: f64 = 0.2;
+pub const STEADY_ABSOLUTE: f64 = 0.005;
+
+/// The curvature of a stable run whose spread passes the steadiness rule; None otherwise.
+pub fn steady_curvature(stable: bool, curvature: Option<f64>, spread: Option<f64>) -> Option<f64> {
+    match (stable, curvature, spread) {
+        (true, Some(k), Some(sd)) if sd <= STEADY_RELATIVE * k.abs() + STEADY_ABSOLUTE => Some(k),
+        _ => None,
+    }
 }
 
 /// Inner over outer duty factor for fore- and hindlimbs. The inner side is the side of the

@@ -1,7 +1,7 @@
 //! Body-frame geometry: the limbs' nominal targets, body bending, and the axial and lateral
 //! shifts of touchdown. Body frame: x forward from the COM, y to the left.
 
-use crate::params::{BendingCom, Body, Controls, Variant};
+use crate::model::params::{BendingCom, Body, Controls, Variant};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -108,7 +108,7 @@ impl Geometry {
             BendingCom::MassCentre => DVec2::new(0.0, -0.25 * body.length * fore.0.y),
             BendingCom::Apex => DVec2::ZERO,
         };
-        let push_bent = variant.bending_frame == crate::params::BendingFrame::Segment;
+        let push_bent = variant.bending_frame == crate::model::params::BendingFrame::Segment;
         // Left-turn lateral shift moves every paw toward -y: left limbs inward, right outward.
         let shift = DVec2::new(-controls.axial_shift, -controls.lateral_shift);
         let limbs = Limb::ALL.map(|limb| {
@@ -134,7 +134,7 @@ impl Geometry {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::model::params::Params;
 
     fn close(a: DVec2, b: DVec2) -> bool {
         (a - b).length() < 1e-12

@@ -1,11 +1,12 @@
 //! `quadturn steer-report`: every policy on every course, as a table (CSV and Markdown) and one
 //! SVG per course with the course and each policy's COM path (docs/STEERING.md).
 
-use crate::cli_sweep::write_atomic;
-use crate::course::{Course, CourseSpec};
-use crate::params::Params;
-use crate::steer::{run_course, Ending, Policy, PolicyKind, SteerReport, TrajectoryPoint, DEFAULT_CRUISE};
-use crate::sweep::Strategy;
+use crate::output::write_atomic;
+use crate::steering::course::{Course, CourseSpec};
+use crate::model::params::Params;
+use crate::steering::course_run::{run_course, Ending, SteerReport, TrajectoryPoint};
+use crate::steering::policy::{Policy, PolicyKind, DEFAULT_CRUISE};
+use crate::model::strategy::Strategy;
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;

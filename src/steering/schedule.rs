@@ -6,13 +6,13 @@
 //!             {"touchdown": "LF", "count": 12, "phase": 0.5, "set": {"bending": 0.6}}]}`.
 //! Times and touchdown counts start when the schedule starts.
 
-use crate::dynamics::Simulation;
-use crate::geometry::Limb;
-use crate::limbs::Transition;
-use crate::metrics::{mean_and_spread, measure_window};
-use crate::params::{spec_by_name, Body, Controls, Group, ParamError, ParamId, Params, TABLE};
-use crate::protocol::{estimated_stride_period, CONTROL_PERIOD};
-use crate::steer::{reference_limb, TrajectoryPoint};
+use crate::model::dynamics::Simulation;
+use crate::model::geometry::Limb;
+use crate::model::limbs::Transition;
+use crate::model::metrics::{mean_and_spread, measure_window};
+use crate::model::params::{spec_by_name, Body, Controls, Group, ParamError, ParamId, Params, TABLE};
+use crate::model::protocol::{estimated_stride_period, CONTROL_PERIOD};
+use crate::steering::course_run::{reference_limb, TrajectoryPoint};
 use serde::{de, Deserialize, Deserializer, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;

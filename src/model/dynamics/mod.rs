@@ -4,15 +4,24 @@
 //! with classical RK4. Every event function (loads, extension, dG_tot/dt, the failure limits)
 //! is checked at the end of each step; when one has crossed zero its time is located inside
 //! the step by the Illinois method on the RK4 solution, the state is advanced to that time and
-//! the transitions are applied there (see `cascade`).
+//! the transitions are applied there. The event functions and their location are in `events`,
+//! the transitions in `transitions`, the drawing state in `snapshot`.
 
-use crate::geometry::{Geometry, Limb, Rot};
-use crate::limbs::{longest_swinging, LimbEvent, LimbState, Phase, Transition};
-use crate::params::{Controls, DisplacementReference, ParamError, Params};
-use crate::support::{support_polygon, LoadMap, SupportLine};
+mod events;
+mod failure;
+mod snapshot;
+mod transitions;
+
+pub use failure::{Failure, FailureReason};
+pub use snapshot::{LimbSnapshot, Snapshot};
+
+use crate::model::geometry::{Geometry, Limb, Rot};
+use crate::model::limbs::{LimbEvent, LimbState, Phase};
+use crate::model::params::{Controls, DisplacementReference, ParamError, Params};
+use crate::model::support::{LoadMap, SupportLine};
+use events::N_EV;
 use glam::DVec2;
 use serde::Serialize;
-use std::fmt;
 
 /// Below this paw-to-target distance (cm) the propulsion direction is the segment axis: at an
 /// unshifted touchdown the displacement is zero and has no direction.
@@ -21,16 +30,8 @@ const MIN_DISPLACEMENT: f64 = 1e-9;
 pub const MIN_COM_HEIGHT_FRACTION: f64 = 0.5;
 /// Largest axial shift (cm) the starting stagger is laid out for.
 pub const START_AXIAL_SHIFT: f64 = 1.0;
-/// Most transitions applied at one instant before the configuration counts as inadmissible.
-const MAX_CASCADE: usize = 16;
-/// Loads within this fraction of mg of zero count as zero: the limb lifts only if its load is
-/// not rising. A limb that lands just as the COM crosses the opposite support edge starts at
-/// G = 0 exactly, and rounding alone must not decide whether it stays down.
-const LOAD_TOL: f64 = 1e-9;
 /// Largest push impulse (g cm/s): 40 cm/s of velocity change for the default 25 g body.
 pub const MAX_PUSH: f64 = 1000.0;
-/// Width (s) to which an event time is located.
-const EVENT_TIME_TOL: f64 = 1e-10;
 
 /// The body's state: COM position, yaw, their rates, and the distance travelled.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -57,59 +58,6 @@ impl State {
         self.pos.is_finite() && self.yaw.is_finite() && self.vel.is_finite() && self.omega.is_finite()
     }
 }
-
-/// Why a run failed: the paper's loss of an admissible support configuration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FailureReason {
-    /// Balance was lost (dG_tot/dt < 0 in two-limb support, or fewer than two limbs down) and
-    /// no swinging limb could land to restore a support with positive loads.
-    SupportLost,
-    /// Total load in two-limb support fell to zero (Eq. 5): the body would leave the ground.
-    TotalLoadLost,
-    /// In two-limb support the COM dropped below half of H (the body rolls over).
-    ComTooLow,
-    /// Three or four stance paws on one line: the loads of Eqs. 3-4 have no solution.
-    DegenerateSupport,
-    /// The state stopped being finite.
-    NonFinite,
-}
-
-impl FailureReason {
-    pub fn describe(self) -> &'static str {
-        match self {
-            FailureReason::SupportLost => "support lost: balance lost and no swinging limb could land with positive loads",
-            FailureReason::TotalLoadLost => "total load fell to zero in two-limb support",
-            FailureReason::ComTooLow => "COM dropped below half its height in two-limb support",
-            FailureReason::DegenerateSupport => "stance paws collinear: no load distribution",
-            FailureReason::NonFinite => "state not finite",
-        }
-    }
-}
-
-/// When and why a run failed, and how many limbs were in stance then.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Failure {
-    /// Time (s).
-    pub time: f64,
-    pub reason: FailureReason,
-    /// Limbs in stance at the failure.
-    pub stance_limbs: usize,
-}
-
-impl fmt::Display for Failure {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} ({} limbs in stance) at t = {:.3} s", self.reason.describe(), self.stance_limbs, self.time)
-    }
-}
-
-/// Event functions: each is positive while nothing happens and crosses zero at its event.
-const EV_UNLOAD: usize = 0; // + limb index: the load G_i
-const EV_EXTEND: usize = 4; // + limb index: D_i - |dr_i|
-const EV_BALANCE: usize = 8; // dG_tot/dt (two-limb support)
-const EV_TOTAL_LOAD: usize = 9; // G_tot (two-limb support)
-const EV_HEIGHT: usize = 10; // h_c - h_min (two-limb support)
-const N_EV: usize = 11;
 
 /// A simulation you build, step, steer and read.
 #[derive(Clone, Debug)]
@@ -163,53 +111,6 @@ struct Pusher {
     push_frame: DVec2,
     /// Lateral force (dyn): the control's value for forelimbs, zero for hindlimbs.
     lateral: f64,
-}
-
-/// Full state for drawing and inspection.
-#[derive(Clone, Debug, Serialize)]
-pub struct Snapshot {
-    /// Time (s).
-    pub t: f64,
-    /// COM position (cm).
-    pub pos: DVec2,
-    /// Yaw of the body axis (rad, counter-clockwise from world x).
-    pub yaw: f64,
-    /// COM velocity (cm/s).
-    pub vel: DVec2,
-    /// Yaw rate (rad/s).
-    pub omega: f64,
-    /// COM height h_c (cm).
-    pub com_height: f64,
-    pub limbs: [LimbSnapshot; 4],
-    /// Convex hull of the stance paws, counter-clockwise (cm).
-    pub support: Vec<DVec2>,
-    /// The body axis as drawn: rear end, bend apex, front end (cm).
-    pub spine: [DVec2; 3],
-    /// Inverted-pendulum force F_p (dyn), zero unless two limbs are down.
-    pub pendulum_force: DVec2,
-    /// Sum of the vertical loads (dyn).
-    pub total_load: f64,
-    pub failure: Option<Failure>,
-}
-
-/// One limb in a [`Snapshot`], world frame.
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct LimbSnapshot {
-    pub phase: Phase,
-    /// Paw position (cm): on the ground in stance, at its target in swing.
-    pub paw: DVec2,
-    /// Nominal target (cm).
-    pub target: DVec2,
-    /// Where the paw would touch down now: target plus axial and lateral shift (cm).
-    pub touchdown: DVec2,
-    /// Vertical load G_i (dyn).
-    pub load: f64,
-    /// Horizontal force on the body from this limb: propulsion plus lateral force (dyn).
-    pub force: DVec2,
-    /// The lateral-force part of `force` (dyn); zero for hindlimbs and in swing.
-    pub lateral: DVec2,
-    /// Time since the last transition (s).
-    pub phase_time: f64,
 }
 
 impl Simulation {
@@ -272,32 +173,41 @@ impl Simulation {
     pub fn params(&self) -> &Params {
         &self.params
     }
+
     pub fn controls(&self) -> &Controls {
         &self.params.controls
     }
+
     pub fn time(&self) -> f64 {
         self.t
     }
+
     pub fn state(&self) -> &State {
         &self.state
     }
+
     pub fn failure(&self) -> Option<Failure> {
         self.failure
     }
+
     /// The footfall record: every touchdown and liftoff so far, in time order.
     pub fn events(&self) -> &[LimbEvent] {
         &self.events
     }
+
     /// Forget the footfall record before index `keep_from` (for long interactive runs).
     pub fn discard_events_before(&mut self, keep_from: usize) {
         self.events.drain(..keep_from.min(self.events.len()));
     }
+
     pub fn stats(&self) -> Stats {
         self.stats
     }
+
     pub fn phase(&self, limb: Limb) -> Phase {
         self.limbs[limb.index()].phase
     }
+
     pub fn stance_count(&self) -> usize {
         self.n_stance
     }
@@ -405,53 +315,6 @@ impl Simulation {
             }
             self.cascade();
         }
-    }
-
-    /// Earliest time in (0, h] at which one of the `hit` event functions reaches zero.
-    /// Also returns the number of trial steps taken.
-    fn locate(&self, y0: &State, rot0: Rot, f0: &State, h: f64, hit: &[bool; N_EV]) -> (f64, u64) {
-        let phi = |tau: f64| {
-            let y = self.rk4(y0, rot0, f0, tau);
-            let g = self.event_values(&y, Rot::near(rot0, y0.yaw, y.yaw), Some(hit));
-            (0..N_EV).filter(|&k| hit[k]).map(|k| g[k]).fold(f64::INFINITY, f64::min)
-        };
-        let (mut lo, mut hi) = (0.0, h);
-        let g0 = self.event_values(y0, rot0, Some(hit));
-        let mut g_lo = (0..N_EV).filter(|&k| hit[k]).map(|k| g0[k]).fold(f64::INFINITY, f64::min);
-        let mut g_hi = phi(h);
-        if !(g_lo > 0.0) {
-            return (0.0, 1);
-        }
-        let mut side = 0i8;
-        let mut trials = 1;
-        for _ in 0..60 {
-            if hi - lo <= EVENT_TIME_TOL {
-                break;
-            }
-            // Illinois: regula falsi with the stale end's value halved.
-            let mut tau = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-            if !(tau > lo && tau < hi) {
-                tau = 0.5 * (lo + hi);
-            }
-            let g = phi(tau);
-            trials += 1;
-            if g > 0.0 {
-                lo = tau;
-                g_lo = g;
-                if side == -1 {
-                    g_hi *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = tau;
-                g_hi = g;
-                if side == 1 {
-                    g_lo *= 0.5;
-                }
-                side = 1;
-            }
-        }
-        (hi, trials)
     }
 
     #[inline]
@@ -581,237 +444,6 @@ impl Simulation {
             DisplacementReference::NominalTarget => self.geom.limbs[i].target,
         };
         (pb - reference).length()
-    }
-
-    /// The event functions at state `y` (+inf where inactive). With `only`, just those.
-    fn event_values(&self, y: &State, rot: Rot, only: Option<&[bool; N_EV]>) -> [f64; N_EV] {
-        let want = |k: usize| only.is_none_or(|m| m[k]);
-        let mut g = [f64::INFINITY; N_EV];
-        let n = self.n_stance;
-        for &i in &self.stance[..n] {
-            if want(EV_EXTEND + i) {
-                g[EV_EXTEND + i] = self.geom.limbs[i].max_displacement - self.displacement(i, rot, y.pos);
-            }
-        }
-        let need_loads = n >= 2 && (want(EV_TOTAL_LOAD) || self.stance[..n].iter().any(|&i| want(EV_UNLOAD + i)));
-        if need_loads {
-            if let Some((loads, total)) = self.loads_at(y.pos, y.vel) {
-                for &i in &self.stance[..n] {
-                    g[EV_UNLOAD + i] = loads[i] + LOAD_TOL * self.weight;
-                }
-                if n == 2 {
-                    g[EV_TOTAL_LOAD] = total;
-                }
-            }
-        }
-        if let (2, Some(line)) = (n, &self.line) {
-            let b = &self.params.body;
-            let s = line.state(y.pos, y.vel);
-            g[EV_HEIGHT] = s.com_height - MIN_COM_HEIGHT_FRACTION * b.height;
-            if want(EV_BALANCE) {
-                let (force, _) = self.net_force(rot, y);
-                let a_perp = force.dot(line.normal) / b.mass;
-                g[EV_BALANCE] = s.total_load_rate(line, a_perp, b.mass, b.gravity, b.height);
-            }
-        }
-        g
-    }
-
-    fn fail(&mut self, reason: FailureReason) {
-        if self.failure.is_none() {
-            self.failure = Some(Failure { time: self.t, reason, stance_limbs: self.n_stance });
-        }
-    }
-
-    fn rebuild_stance(&mut self) {
-        self.n_stance = 0;
-        self.n_fore = (self.limbs[0].phase == Phase::Stance) as usize + (self.limbs[1].phase == Phase::Stance) as usize;
-        for i in 0..4 {
-            if self.limbs[i].phase == Phase::Stance {
-                self.stance[self.n_stance] = i;
-                self.n_stance += 1;
-            }
-        }
-        self.rebuild_pushers();
-        let paws: [Option<DVec2>; 4] = std::array::from_fn(|i| (self.limbs[i].phase == Phase::Stance).then_some(self.limbs[i].paw));
-        self.load_map = LoadMap::new(&paws, self.weight);
-        self.line = if self.n_stance == 2 {
-            let (a, b) = (self.limbs[self.stance[0]].paw, self.limbs[self.stance[1]].paw);
-            // A new two-limb phase starts at h_c = H (MODEL-NOTES point 6).
-            Some(SupportLine::new(a, b, self.state.pos, self.params.body.height))
-        } else {
-            None
-        };
-    }
-
-    fn rebuild_pushers(&mut self) {
-        for k in 0..self.n_stance {
-            let i = self.stance[k];
-            let g = &self.geom.limbs[i];
-            self.pushers[k] = Pusher {
-                paw: self.limbs[i].paw,
-                target: g.target,
-                push_frame: g.push_frame.0,
-                lateral: if Limb::ALL[i].is_fore() { self.params.controls.lateral_force } else { 0.0 },
-            };
-        }
-    }
-
-    fn record(&mut self, i: usize, kind: Transition) {
-        self.events.push(LimbEvent {
-            limb: Limb::ALL[i],
-            kind,
-            t: self.t,
-            paw: self.limbs[i].paw,
-            com: self.state.pos,
-            path: self.state.path,
-        });
-    }
-
-    fn lift(&mut self, i: usize, kind: Transition) {
-        self.record(i, kind);
-        self.limbs[i].phase = Phase::Swing;
-        self.limbs[i].since = self.t;
-        self.rebuild_stance();
-    }
-
-    fn touch_down(&mut self, i: usize) {
-        let rot = self.rot;
-        let td = self.geom.limbs[i].touchdown;
-        let l = &mut self.limbs[i];
-        l.phase = Phase::Stance;
-        l.paw = self.state.pos + rot.apply(td);
-        l.reference = td;
-        l.since = self.t;
-        self.record(i, Transition::Touchdown);
-        self.rebuild_stance();
-    }
-
-    /// Apply every transition due at this instant, in a fixed order: extension liftoffs, then
-    /// the most-unloaded limb, then (with fewer than three limbs down) a touchdown on loss of
-    /// balance; repeat until the configuration is admissible, or fail.
-    fn cascade(&mut self) {
-        for _ in 0..MAX_CASCADE {
-            if self.failure.is_some() {
-                return;
-            }
-            let (y, rot) = (self.state, self.rot);
-            // 1. Extension: |dr_i| >= D_i.
-            let extended: Vec<usize> = self.stance[..self.n_stance]
-                .iter()
-                .copied()
-                .filter(|&i| self.displacement(i, rot, y.pos) >= self.geom.limbs[i].max_displacement)
-                .collect();
-            if !extended.is_empty() {
-                for i in extended {
-                    self.lift(i, Transition::LiftoffExtended);
-                }
-                continue;
-            }
-            // 2. Unloading: G_i <= 0, the most negative first (lifting it changes the others).
-            let Some((loads, total)) = self.loads_at(y.pos, y.vel) else {
-                self.fail(FailureReason::DegenerateSupport);
-                return;
-            };
-            if self.n_stance == 2 {
-                let b = &self.params.body;
-                let s = self.line.as_ref().map(|l| l.state(y.pos, y.vel));
-                if total <= 0.0 {
-                    self.fail(FailureReason::TotalLoadLost);
-                    return;
-                }
-                if s.is_some_and(|s| s.com_height <= MIN_COM_HEIGHT_FRACTION * b.height) {
-                    self.fail(FailureReason::ComTooLow);
-                    return;
-                }
-            }
-            if self.n_stance >= 2 {
-                let tol = LOAD_TOL * self.weight;
-                let rates = self.load_rates(y.vel, total);
-                let unloaded = |i: usize| loads[i] <= -tol || (loads[i] <= tol && rates[i] <= 0.0);
-                let worst = self.stance[..self.n_stance]
-                    .iter()
-                    .copied()
-                    .filter(|&i| unloaded(i))
-                    .min_by(|&a, &b| loads[a].total_cmp(&loads[b]));
-                if let Some(i) = worst {
-                    self.lift(i, Transition::LiftoffUnloaded);
-                    continue;
-                }
-            }
-            // 3. Loss of balance: fewer than two limbs down, or dG_tot/dt <= 0 with two.
-            let balance_lost = match self.n_stance {
-                0 | 1 => true,
-                2 => self.event_values(&y, rot, None)[EV_BALANCE] <= 0.0,
-                _ => false,
-            };
-            if !balance_lost {
-                return;
-            }
-            match longest_swinging(&self.limbs, self.t) {
-                Some(limb) => self.touch_down(limb.index()),
-                None => {
-                    self.fail(FailureReason::SupportLost);
-                    return;
-                }
-            }
-        }
-        self.fail(FailureReason::SupportLost);
-    }
-
-    /// Everything needed to draw or inspect the model now.
-    pub fn snapshot(&self) -> Snapshot {
-        let (y, rot) = (&self.state, self.rot);
-        let (loads, total) = self.loads_at(y.pos, y.vel).unwrap_or(([0.0; 4], 0.0));
-        let limbs = Limb::ALL.map(|l| {
-            let i = l.index();
-            let g = &self.geom.limbs[i];
-            let s = &self.limbs[i];
-            let target = y.pos + rot.apply(g.target);
-            let stance = s.phase == Phase::Stance;
-            let pusher = self.stance[..self.n_stance].iter().position(|&k| k == i).map(|k| &self.pushers[k]);
-            LimbSnapshot {
-                phase: s.phase,
-                paw: if stance { s.paw } else { target },
-                target,
-                touchdown: y.pos + rot.apply(g.touchdown),
-                load: if stance { loads[i] } else { 0.0 },
-                force: pusher.map_or(DVec2::ZERO, |p| self.limb_force(p, rot, y.pos).0),
-                lateral: pusher.map_or(DVec2::ZERO, |p| rot.0.perp() * p.lateral),
-                phase_time: self.t - s.since,
-            }
-        });
-        let paws: Vec<DVec2> = self.stance[..self.n_stance].iter().map(|&i| self.limbs[i].paw).collect();
-        let b = &self.params.body;
-        let (pendulum_force, com_height) = match &self.line {
-            Some(line) => {
-                let s = line.state(y.pos, y.vel);
-                (line.pendulum_force(s.z, b.mass, b.gravity, b.height), s.com_height)
-            }
-            None => (DVec2::ZERO, b.height),
-        };
-        let half = 0.5 * b.length;
-        let apex = y.pos + rot.apply(self.geom.apex);
-        let (front_seg, rear_seg) = (self.geom.limbs[0].segment, self.geom.limbs[2].segment);
-        let spine = [
-            apex + rot.apply(rear_seg.apply(DVec2::new(-half, 0.0))),
-            apex,
-            apex + rot.apply(front_seg.apply(DVec2::new(half, 0.0))),
-        ];
-        Snapshot {
-            t: self.t,
-            pos: y.pos,
-            yaw: y.yaw,
-            vel: y.vel,
-            omega: y.omega,
-            com_height,
-            limbs,
-            support: support_polygon(&paws),
-            spine,
-            pendulum_force,
-            total_load: total,
-            failure: self.failure,
-        }
     }
 }
 

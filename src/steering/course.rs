@@ -2,7 +2,7 @@
 //! its signed curvature), laid out from the animal's pose, and the tracking of how far along it
 //! the animal is and how far off it.
 
-use crate::params::ParamError;
+use crate::model::params::ParamError;
 use glam::DVec2;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, PI};

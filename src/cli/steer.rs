@@ -1,12 +1,16 @@
 //! The `steer`, `steer-map` and `sequence` commands: a course under a policy, the turning map
 //! the pilot reads, and a schedule of control changes.
 
-use crate::cli::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, Command, UsageError};
-use crate::cli_sweep::write_atomic;
-use crate::course::{CourseSpec, DEFAULT_RADIUS};
-use crate::params::{spec_by_name, Group, ParamError, Params, TABLE};
-use crate::schedule::{self, Schedule};
-use crate::steer::{self, Policy, PolicyKind, TrajectoryPoint, DEFAULT_CRUISE};
+use super::args::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use crate::output::write_atomic;
+use crate::steering::course::{CourseSpec, DEFAULT_RADIUS};
+use crate::model::params::{spec_by_name, Group, ParamError, Params, TABLE};
+use crate::steering::schedule::{self, Schedule};
+use crate::steering::configuration::CONFIGURATIONS;
+use crate::steering::course_run::{self, TrajectoryPoint};
+use crate::steering::policy::{Policy, PolicyKind, DEFAULT_CRUISE};
+use crate::steering::report;
+use crate::steering::turning_map;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, PartialEq)]
@@ -68,7 +72,7 @@ fn scan_with_model(args: &[String], opts: &[&str], known: &dyn Fn(&str) -> Optio
 const MAX_TIME_RANGE: &str = "(0, 10000] s";
 const YES_NO: &str = "yes | no";
 
-pub fn parse_steer(args: &[String]) -> Result<Command, UsageError> {
+pub fn parse_steer(args: &[String]) -> Result<SteerArgs, UsageError> {
     let opts = ["course", "policy", "cruise", "adapt-speed", "max-time", "trajectory"];
     let known = |name: &str| match name {
         "course" => Some(Arg::Value(CourseSpec::NAMES.into())),
@@ -104,10 +108,10 @@ pub fn parse_steer(args: &[String]) -> Result<Command, UsageError> {
         }
         None => None,
     };
-    Ok(Command::Steer(SteerArgs { params, course, policy, max_time, trajectory: get("trajectory").map(PathBuf::from) }))
+    Ok(SteerArgs { params, course, policy, max_time, trajectory: get("trajectory").map(PathBuf::from) })
 }
 
-pub fn parse_steer_map(args: &[String]) -> Result<Command, UsageError> {
+pub fn parse_steer_map(args: &[String]) -> Result<MapArgs, UsageError> {
     let known = |name: &str| if name == "out" { Some(Arg::Value("a file path".into())) } else { model_option(name) };
     let mut names = vec!["--out".to_string()];
     names.extend(model_option_names());
@@ -124,22 +128,22 @@ pub fn parse_steer_map(args: &[String]) -> Result<Command, UsageError> {
     }
     params.validate().map_err(err)?;
     let out = out.ok_or_else(|| usage("missing --out: valid form is a file path".into()))?;
-    Ok(Command::SteerMap(MapArgs { params, out }))
+    Ok(MapArgs { params, out })
 }
 
-pub fn parse_steer_report(args: &[String]) -> Result<Command, UsageError> {
+pub fn parse_steer_report(args: &[String]) -> Result<ReportArgs, UsageError> {
     let known = |name: &str| (name == "out").then(|| Arg::Value("a directory".into()));
     let (pairs, _) = scan(args, &known, &["--out".to_string()], false)?;
     let out = pairs.into_iter().find_map(|(_, v)| v).ok_or_else(|| usage("missing --out: valid form is a directory".into()))?;
-    Ok(Command::SteerReport(ReportArgs { out: PathBuf::from(out) }))
+    Ok(ReportArgs { out: PathBuf::from(out) })
 }
 
 pub fn steer_report(a: &ReportArgs) -> i32 {
     let t0 = std::time::Instant::now();
-    match crate::steer_report::write(&a.out) {
+    match report::write(&a.out) {
         Ok(table) => {
             print!("{table}");
-            eprintln!("steer-report: {} courses x 5 policies x {} cruise speeds in {:.1} s, written to {}", crate::steer_report::COURSES.len(), crate::steer_report::CRUISES.len(), t0.elapsed().as_secs_f64(), a.out.display());
+            eprintln!("steer-report: {} courses x 5 policies x {} cruise speeds in {:.1} s, written to {}", report::COURSES.len(), report::CRUISES.len(), t0.elapsed().as_secs_f64(), a.out.display());
             0
         }
         Err(e) => {
@@ -149,7 +153,7 @@ pub fn steer_report(a: &ReportArgs) -> i32 {
     }
 }
 
-pub fn parse_sequence(args: &[String]) -> Result<Command, UsageError> {
+pub fn parse_sequence(args: &[String]) -> Result<SequenceArgs, UsageError> {
     let opts = ["schedule", "duration", "trajectory"];
     let known = |name: &str| match name {
         "schedule" => Some(Arg::Value("a JSON file path".into())),
@@ -171,7 +175,7 @@ pub fn parse_sequence(args: &[String]) -> Result<Command, UsageError> {
         }
         None => schedule.default_duration(&params),
     };
-    Ok(Command::Sequence(SequenceArgs { params, schedule, duration, trajectory: get("trajectory").map(PathBuf::from) }))
+    Ok(SequenceArgs { params, schedule, duration, trajectory: get("trajectory").map(PathBuf::from) })
 }
 
 fn write_or_report(path: &Path, text: &str) -> i32 {
@@ -194,7 +198,7 @@ fn report<R: serde::Serialize>(run: Result<(R, Vec<TrajectoryPoint>), ParamError
         }
     };
     if let Some(p) = trajectory {
-        let code = write_or_report(p, &steer::trajectory_csv(&traj, steering));
+        let code = write_or_report(p, &course_run::trajectory_csv(&traj, steering));
         if code != 0 {
             return code;
         }
@@ -204,11 +208,11 @@ fn report<R: serde::Serialize>(run: Result<(R, Vec<TrajectoryPoint>), ParamError
 }
 
 pub fn steer(a: &SteerArgs) -> i32 {
-    report(steer::run_course(&a.params, a.course, a.policy, a.max_time), a.trajectory.as_deref(), true)
+    report(course_run::run_course(&a.params, a.course, a.policy, a.max_time), a.trajectory.as_deref(), true)
 }
 
 pub fn steer_map(a: &MapArgs) -> i32 {
-    let map = match steer::measure_map(&a.params) {
+    let map = match turning_map::measure_map(&a.params) {
         Ok(m) => m,
         Err(e) => {
             eprintln!("quadturn: {e}");
@@ -218,7 +222,7 @@ pub fn steer_map(a: &MapArgs) -> i32 {
     let text = map.to_rust_source();
     let code = write_or_report(&a.out, &text);
     if code == 0 {
-        for (c, rows) in steer::CONFIGURATIONS.iter().zip(&map.rows) {
+        for (c, rows) in CONFIGURATIONS.iter().zip(&map.rows) {
             let caps: Vec<String> = rows.iter().map(|r| format!("{:.3}", r.capacity())).collect();
             eprintln!("{:<28} capacity by propulsion: {}", c.id, caps.join(" "));
         }
@@ -249,7 +253,7 @@ pub fn help_text() -> String {
          It prints a JSON report (time to goal, path error, falls) and writes the trajectory as CSV.\n\
          `sequence` applies a JSON schedule of control changes at given times or touchdowns (see\n\
          docs/STEERING.md) from a start at the given controls, and reports each segment.\n\
-         `steer-map` measures the turning map the pilot reads (as Rust source: src/turning_map.rs); `steer-report`\n\
+         `steer-map` measures the turning map the pilot reads (as Rust source: src/steering/turning_map_data.rs); `steer-report`\n\
          runs every policy on every course and writes a table and one SVG per course.\n",
         PolicyKind::NAMES
     )

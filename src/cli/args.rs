@@ -1,0 +1,121 @@
+//! What every command shares: option scanning, numbers with their ranges in error messages,
+//! and the model options (Table 1, the step and the readings of ambiguous points).
+
+use crate::model::params::{spec_by_name, BendingCom, BendingFrame, DisplacementReference, Group, Params, TABLE};
+
+/// Bad command-line input: printed as one line on stderr, exit code 2.
+#[derive(Debug, PartialEq)]
+pub struct UsageError(pub String);
+
+pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
+    ("displacement-reference", &["touchdown", "nominal-target"], "where the extension limit D is measured from"),
+    ("bending-frame", &["segment", "body"], "frame of each limb's propulsion under bending"),
+    ("bending-com", &["mass-centre", "apex"], "COM of the bent body"),
+];
+
+pub(crate) fn parse_number(name: &str, text: &str, range: &str) -> Result<f64, UsageError> {
+    text.trim()
+        .parse::<f64>()
+        .map_err(|_| UsageError(format!("invalid {name} = '{text}': not a number; valid range is {range}")))
+}
+
+/// What an option takes.
+pub(crate) enum Arg {
+    Flag,
+    /// A value, with its valid range or form for error messages.
+    Value(String),
+}
+
+/// `--name value`, `--name=value` and `--flag`, each name at most once, in order; the rest
+/// positional (only where `positional` allows it).
+/// Options as (name, value) in order, and the positional arguments.
+pub(crate) type Scanned = (Vec<(String, Option<String>)>, Vec<String>);
+
+pub(crate) fn scan(args: &[String], known: &dyn Fn(&str) -> Option<Arg>, names: &[String], positional: bool) -> Result<Scanned, UsageError> {
+    let mut pairs: Vec<(String, Option<String>)> = Vec::new();
+    let mut rest = Vec::new();
+    let mut k = 0;
+    while k < args.len() {
+        let arg = args[k].as_str();
+        k += 1;
+        let Some(flag) = arg.strip_prefix("--") else {
+            if positional {
+                rest.push(arg.to_string());
+                continue;
+            }
+            return Err(UsageError(format!("unexpected argument '{arg}': options start with -- (see quadturn --help)")));
+        };
+        let (name, inline) = match flag.split_once('=') {
+            Some((n, v)) => (n, Some(v.to_string())),
+            None => (flag, None),
+        };
+        let Some(kind) = known(name) else {
+            return Err(UsageError(format!("unknown option --{name}: valid options are {}", names.join(", "))));
+        };
+        if pairs.iter().any(|(n, _)| n == name) {
+            return Err(UsageError(format!("--{name} given twice: give each option once")));
+        }
+        let value = match kind {
+            Arg::Flag if inline.is_some() => return Err(UsageError(format!("--{name} takes no value"))),
+            Arg::Flag => None,
+            Arg::Value(range) => Some(match inline {
+                Some(v) => v,
+                None => match args.get(k) {
+                    Some(v) if !v.starts_with("--") => {
+                        k += 1;
+                        v.to_string()
+                    }
+                    _ => return Err(UsageError(format!("--{name} needs a value: valid range is {range}"))),
+                },
+            }),
+        };
+        pairs.push((name.to_string(), value));
+    }
+    Ok((pairs, rest))
+}
+
+/// Model options every command that runs the model accepts: Table 1, dt, the readings.
+pub(crate) fn model_option(name: &str) -> Option<Arg> {
+    if let Some(p) = spec_by_name(name).filter(|p| p.name == name && p.group != Group::Controls) {
+        return Some(Arg::Value(p.range_text()));
+    }
+    VARIANT_FLAGS.iter().find(|v| v.0 == name).map(|v| Arg::Value(v.1.join(" | ")))
+}
+
+pub(crate) fn model_option_names() -> Vec<String> {
+    TABLE.iter().filter(|p| p.group != Group::Controls).map(|p| format!("--{}", p.name)).chain(VARIANT_FLAGS.iter().map(|v| format!("--{}", v.0))).collect()
+}
+
+/// Apply a numeric table parameter or a reading; false if `name` is neither.
+pub(crate) fn apply_model_option(params: &mut Params, name: &str, value: &str) -> Result<bool, UsageError> {
+    if let Some(p) = spec_by_name(name).filter(|p| p.name == name) {
+        let v = parse_number(p.name, value, &p.range_text())?;
+        p.check(v).map_err(|e| UsageError(e.to_string()))?;
+        params.set(p.id, v);
+        return Ok(true);
+    }
+    if VARIANT_FLAGS.iter().any(|v| v.0 == name) {
+        set_variant(params, name, value).map_err(UsageError)?;
+        return Ok(true);
+    }
+    Ok(false)
+}
+
+fn set_variant(params: &mut Params, name: &str, value: &str) -> Result<(), String> {
+    let v = &mut params.variant;
+    let bad = || {
+        let values = VARIANT_FLAGS.iter().find(|f| f.0 == name).map_or(String::new(), |f| f.1.join(" | "));
+        format!("invalid {name} = '{value}': valid values are {values}")
+    };
+    match (name, value) {
+        ("displacement-reference", "touchdown") => v.displacement_reference = DisplacementReference::Touchdown,
+        ("displacement-reference", "nominal-target") => v.displacement_reference = DisplacementReference::NominalTarget,
+        ("bending-frame", "segment") => v.bending_frame = BendingFrame::Segment,
+        ("bending-frame", "body") => v.bending_frame = BendingFrame::Body,
+        ("bending-com", "mass-centre") => v.bending_com = BendingCom::MassCentre,
+        ("bending-com", "apex") => v.bending_com = BendingCom::Apex,
+        _ => return Err(bad()),
+    }
+    Ok(())
+}
+

@@ -1,0 +1,209 @@
+//! The `quadturn` command line, a front door: it parses arguments, calls the layers below and
+//! formats what they return. `src/bin/quadturn.rs` only calls [`main`]. One file per command
+//! group (run; sweep, merge, figures; steer, steer-map, sequence, steer-report), sharing
+//! `args`; this file dispatches and assembles the help from the parameter table.
+
+mod args;
+mod run;
+mod steer;
+mod sweep;
+
+pub use args::UsageError;
+use args::VARIANT_FLAGS;
+use crate::model::params::{Group, TABLE};
+use std::fmt::Write as _;
+
+/// What the command line asked for.
+#[derive(Debug, PartialEq)]
+pub enum Command {
+    Help(String),
+    Run(run::RunArgs),
+    Sweep(sweep::SweepArgs),
+    Merge(sweep::MergeArgs),
+    Figures(sweep::FiguresArgs),
+    Steer(steer::SteerArgs),
+    SteerMap(steer::MapArgs),
+    Sequence(steer::SequenceArgs),
+    SteerReport(steer::ReportArgs),
+}
+
+/// The text of `quadturn --help`.
+pub fn help() -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "quadturn: the neuromechanical model of mouse walking and turning (CGS units: cm, g, s, dyn).");
+    let _ = writeln!(s);
+    let _ = writeln!(s, "Usage:");
+    let _ = writeln!(s, "  quadturn run --propulsion F0 [--bending RAD] [--lateral-force DYN] [--lateral-shift CM]");
+    let _ = writeln!(s, "               [--axial-shift CM] [--duration S] [--json] [model options]");
+    let _ = writeln!(s, "  quadturn sweep --strategy bending|lateral-force|lateral-shift --propulsion A:B:N --intensity A:B:N");
+    let _ = writeln!(s, "                 --axial-shift A[,B,...] [--shard K/N] --out FILE [model options]");
+    let _ = writeln!(s, "  quadturn sweep --pair S1+S2 --propulsion A:B:N --t A:B:N --s A:B:N --axial-shift A[,B,...]");
+    let _ = writeln!(s, "                 [--shard K/N] --out FILE [model options]");
+    let _ = writeln!(s, "  quadturn sweep --opposed S1+S2 --propulsion A:B:N --t A:B:N --s A:B:N --axial-shift A[,B,...]");
+    let _ = writeln!(s, "                 [--shard K/N] --out FILE [model options]");
+    let _ = writeln!(s, "  quadturn merge --out FILE SHARD_FILE...");
+    let _ = writeln!(s, "  quadturn figures --out DIR [--grid N]");
+    s.push_str(&steer::help_usage());
+    let _ = writeln!(s, "  quadturn --help");
+    let _ = writeln!(s);
+    let _ = writeln!(s, "`run` walks straight at the given propulsion, ramps the turning asymmetry in, lets it settle");
+    let _ = writeln!(s, "and measures speed, Menger curvature, stride frequency and duty factors. Positive bending,");
+    let _ = writeln!(s, "lateral force and lateral shift turn left; negative values give the mirror-image right turn.");
+    let _ = writeln!(s, "A run that falls is a result (stable: false), not an error. Bad input exits with code 2.");
+    let _ = writeln!(s);
+    let _ = writeln!(s, "`sweep` runs that protocol on every cell of a grid, on every core: A:B:N is N values from A to");
+    let _ = writeln!(s, "B inclusive; the intensity is in the strategy's unit (rad, dyn, cm); a pair sets the first");
+    let _ = writeln!(s, "strategy to t s Max1 and the second to t (1 - s) Max2 (maxima 2 rad, 500 dyn, 0.99 cm). FILE is");
+    let _ = writeln!(s, "CSV (a header row, then one row per cell), or JSON if it ends in .json. --opposed sets the second");
+    let _ = writeln!(s, "strategy to -t (1 - s) Max2 instead, against the first (the antagonistic configurations).");
+    let _ = writeln!(s, "--shard K/N runs every N-th cell from the K-th; `merge` puts shards back in the sweep's order, equal");
+    let _ = writeln!(s, "to the unsharded file. `figures` regenerates Figs. 5-11 and the antagonistic figure as SVG, with");
+    let _ = writeln!(s, "their data as CSV (--grid: cells per side of the heatmaps, default 40, range [4, 100]). Files");
+    let _ = writeln!(s, "are written whole or not at all.");
+    let _ = writeln!(s);
+    s.push_str(&steer::help_text());
+    let section = |s: &mut String, title: &str, group: Group| {
+        let _ = writeln!(s);
+        let _ = writeln!(s, "{title}:");
+        for p in TABLE.iter().filter(|p| p.group == group) {
+            let flag = format!("--{} {}", p.name, p.unit.to_uppercase().replace("/", "_").replace("^2", "2"));
+            let _ = writeln!(s, "  {flag:<26} {} ({}), range {}, default {}", p.doc, p.symbol, p.range_text(), p.default);
+        }
+    };
+    section(&mut s, "Controls", Group::Controls);
+    let _ = writeln!(s, "  {:<26} total simulated time: warm-up, ramp, settle and measurement together, range {},", "--duration S", run::DURATION_RANGE);
+    let _ = writeln!(s, "  {:<26} default long enough for the protocol at that speed: {} strides of about", "", crate::model::protocol::DEFAULT_STRIDES);
+    let _ = writeln!(s, "  {:<26} 230 (D - a) / D / F0 s each (warm-up, ramp, settle, measure: {})", "", crate::model::protocol::STRIDES_TEXT);
+    let _ = writeln!(s, "  {:<26} print one JSON object instead of the summary", "--json");
+    section(&mut s, "Body (Table 1 of the paper)", Group::Body);
+    section(&mut s, "Numerics", Group::Numerics);
+    let _ = writeln!(s);
+    let _ = writeln!(s, "Model options (readings of ambiguous points; see docs/MODEL.md):");
+    for (name, values, doc) in VARIANT_FLAGS {
+        let _ = writeln!(s, "  --{name:<24} {doc}: {} (default {})", values.join(" | "), values[0]);
+    }
+    s
+}
+
+/// Parse the arguments after the program name.
+pub fn parse(args: &[String]) -> Result<Command, UsageError> {
+    let Some(cmd) = args.first() else {
+        return Ok(Command::Help(help()));
+    };
+    let rest = &args[1..];
+    if rest.iter().any(|a| a == "-h" || a == "--help") {
+        return Ok(Command::Help(help()));
+    }
+    match cmd.as_str() {
+        "-h" | "--help" | "help" => Ok(Command::Help(help())),
+        "run" => run::parse_run(rest).map(Command::Run),
+        "sweep" => sweep::parse_sweep(rest).map(Command::Sweep),
+        "merge" => sweep::parse_merge(rest).map(Command::Merge),
+        "figures" => sweep::parse_figures(rest).map(Command::Figures),
+        "steer" => steer::parse_steer(rest).map(Command::Steer),
+        "steer-map" => steer::parse_steer_map(rest).map(Command::SteerMap),
+        "sequence" => steer::parse_sequence(rest).map(Command::Sequence),
+        "steer-report" => steer::parse_steer_report(rest).map(Command::SteerReport),
+        other => Err(UsageError(format!(
+            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, steer-report, help (see quadturn --help)"
+        ))),
+    }
+}
+
+/// Entry point of the binary: returns the process exit code.
+pub fn main(args: &[String]) -> i32 {
+    let cmd = match parse(args) {
+        Ok(c) => c,
+        Err(UsageError(msg)) => {
+            eprintln!("quadturn: {msg}");
+            return 2;
+        }
+    };
+    match cmd {
+        Command::Help(text) => {
+            print!("{text}");
+            0
+        }
+        Command::Run(a) => match run::run(&a) {
+            Ok(o) => {
+                if a.json {
+                    println!("{}", run::json(&o));
+                } else {
+                    print!("{}", run::summary(&o));
+                }
+                0
+            }
+            Err(UsageError(msg)) => {
+                eprintln!("quadturn: {msg}");
+                2
+            }
+        },
+        Command::Sweep(a) => sweep::sweep(&a),
+        Command::Merge(a) => sweep::merge(&a),
+        Command::Figures(a) => sweep::figures(&a),
+        Command::Steer(a) => steer::steer(&a),
+        Command::SteerMap(a) => steer::steer_map(&a),
+        Command::Sequence(a) => steer::sequence(&a),
+        Command::SteerReport(a) => steer::steer_report(&a),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::params::BendingFrame;
+
+    fn args(s: &str) -> Vec<String> {
+        s.split_whitespace().map(String::from).collect()
+    }
+
+    fn err(s: &str) -> String {
+        parse(&args(s)).unwrap_err().0
+    }
+
+    #[test]
+    fn parses_controls_and_flags() {
+        let Command::Run(r) = parse(&args("run --propulsion 330 --lateral-force=100 --axial-shift 1 --json")).unwrap() else {
+            panic!()
+        };
+        assert_eq!(r.params.controls.propulsion, 330.0);
+        assert_eq!(r.params.controls.lateral_force, 100.0);
+        assert_eq!(r.params.controls.axial_shift, 1.0);
+        assert!(r.json && r.duration.is_none());
+        let Command::Run(r) = parse(&args("run --propulsion 330 --bending -0.5 --bending-frame body")).unwrap() else {
+            panic!()
+        };
+        assert_eq!(r.params.controls.bending, -0.5);
+        assert_eq!(r.params.variant.bending_frame, BendingFrame::Body);
+    }
+
+    #[test]
+    fn bad_input_names_parameter_value_and_range() {
+        assert_eq!(err("run --propulsion -5"), "invalid propulsion = -5: valid range is [10, 2000] dyn");
+        assert_eq!(err("run --propulsion NaN"), "invalid propulsion = NaN: valid range is [10, 2000] dyn");
+        assert_eq!(err("run --propulsion abc"), "invalid propulsion = 'abc': not a number; valid range is [10, 2000] dyn");
+        assert!(err("run --propulsion 330 --lateral-shift 1").starts_with("invalid lateral-shift = 1: valid range is (-1, 1) cm"));
+        assert!(err("run --propulsion 330 --frobnicate 3").starts_with("unknown option --frobnicate: valid options are --propulsion"));
+        assert_eq!(err("run"), "missing --propulsion: valid range is [10, 2000] dyn");
+        assert_eq!(err("run --propulsion"), "--propulsion needs a value: valid range is [10, 2000] dyn");
+        assert_eq!(err("run --propulsion 330 --duration 0"), "invalid duration = 0: valid range is (0, 100000] s");
+        assert_eq!(err("run --propulsion 330 --propulsion 400"), "--propulsion given twice: give each option once");
+        assert!(err("walk").starts_with("unknown command 'walk'"));
+        assert_eq!(
+            err("run --propulsion 330 --bending-com middle"),
+            "invalid bending-com = 'middle': valid values are mass-centre | apex"
+        );
+    }
+
+    #[test]
+    fn help_documents_every_flag_with_unit_and_range() {
+        let h = help();
+        for p in TABLE {
+            let documented = h.lines().filter(|l| l.trim_start().starts_with(&format!("--{} ", p.name))).any(|l| l.contains(&p.range_text()));
+            assert!(documented, "--{} with its range {}", p.name, p.range_text());
+        }
+        for f in ["--duration", "--json", "--displacement-reference", "--bending-frame", "--bending-com"] {
+            assert!(h.contains(f), "{f}");
+        }
+    }
+}

@@ -1,0 +1,30 @@
+//! The WebAssembly boundary: the one folder that knows wasm-bindgen. Per-frame drawing data is a
+//! flat `f64` buffer (and a COM-trace ring) that JavaScript reads through typed-array views
+//! over wasm memory; low-rate data (parameter table, presets, readouts, footfalls, protocol
+//! results) crosses as serde values. Every call that takes input returns `Result<_, JsError>`.
+//!
+//! A front door: each file one concern, all thin over the layers below. `convert` reads and
+//! writes JS values; `tables` the parameter table and the lists the page builds controls from;
+//! `frame` the per-frame buffer; `simulation` the stepping model; `steering` its goals and
+//! schedules; `sweeps` whole protocol runs for the figure workers.
+
+mod convert;
+mod frame;
+mod simulation;
+mod steering;
+mod sweeps;
+mod tables;
+
+pub use simulation::Simulation;
+pub use sweeps::{run_protocol, sweep_group};
+pub use tables::*;
+
+use wasm_bindgen::prelude::*;
+
+/// Route Rust panics to the browser console with their message (never a bare "unreachable").
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        web_sys::console::error_1(&JsValue::from_str(&format!("quadturn panicked: {info}")));
+    }));
+}

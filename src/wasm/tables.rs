@@ -1,0 +1,180 @@
+//! The tables the page builds its controls from: the parameter table, presets, the frame
+//! layout, strategies, courses, policies, configurations and example schedules.
+
+use super::convert::{control_spec, js_err, to_js};
+use super::frame::{offsets, TRACE_POINTS};
+use crate::model::dynamics::MAX_PUSH;
+use crate::model::params::{Controls, Group, Params, TABLE};
+use crate::model::strategy::Strategy;
+use crate::steering::configuration::CONFIGURATIONS;
+use crate::steering::course::DEFAULT_RADIUS;
+use crate::steering::policy::PolicyKind;
+use crate::steering::schedule;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use wasm_bindgen::prelude::*;
+
+#[derive(Serialize)]
+struct Preset {
+    id: &'static str,
+    name: &'static str,
+    description: &'static str,
+    controls: Controls,
+}
+
+fn preset_list() -> Vec<Preset> {
+    let c = |propulsion, bending, lateral_force, lateral_shift, axial_shift| Controls { propulsion, bending, lateral_force, lateral_shift, axial_shift };
+    vec![
+        Preset { id: "straight", name: "Straight walking", description: "About 10 cm/s with a 1 cm axial shift: a symmetric lateral-sequence walk (LH, LF, RH, RF), three paws down most of the time.", controls: c(330.0, 0.0, 0.0, 0.0, 1.0) },
+        Preset { id: "bending-slow", name: "Bending at low speed", description: "About 2.4 cm/s: bending the body 0.5 rad turns sharply (radius about 5 cm); the paper's best strategy below 5 cm/s.", controls: c(100.0, 0.5, 0.0, 0.0, 1.0) },
+        Preset { id: "lateral-force-medium", name: "Lateral force at medium speed", description: "About 9 cm/s: 200 dyn pushed sideways by each forelimb in stance; the paper's best strategy at 5-15 cm/s.", controls: c(330.0, 0.0, 200.0, 0.0, 1.0) },
+        Preset { id: "lateral-shift-fast", name: "Lateral shift at high speed", description: "About 22 cm/s: every paw lands 0.5 cm to the right, so propulsion pushes left; the paper's best strategy at 15-40 cm/s, with 0.4 cm axial shift.", controls: c(850.0, 0.0, 0.0, 0.5, 0.4) },
+        Preset { id: "bending-lateral-force", name: "Bending plus lateral force", description: "About 2.2 cm/s: 0.5 rad of bending with 20 dyn of lateral force turns sharper than bending alone (radius about 3.7 cm).", controls: c(100.0, 0.5, 20.0, 0.0, 1.0) },
+    ]
+}
+
+/// The parameter table: name, symbol, unit, default, range, step, group, doc of every parameter.
+#[wasm_bindgen(js_name = parameterTable)]
+pub fn parameter_table() -> Result<JsValue, JsError> {
+    to_js(&TABLE)
+}
+
+/// The controls' rows of the parameter table, for the sliders.
+#[wasm_bindgen(js_name = controlTable)]
+pub fn control_table() -> Result<JsValue, JsError> {
+    let rows: Vec<_> = TABLE.iter().filter(|s| s.group == Group::Controls).collect();
+    to_js(&rows)
+}
+
+/// Check one control value; the error names the parameter, the value and the valid range.
+#[wasm_bindgen(js_name = checkControl)]
+pub fn check_control(name: &str, value: f64) -> Result<(), JsError> {
+    let spec = control_spec(name)?;
+    let mut p = Params::default();
+    p.set(spec.id, value);
+    p.controls.validate_against(&p.body).map_err(js_err)
+}
+
+/// Presets for the regimes the paper discusses.
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsError> {
+    to_js(&preset_list())
+}
+
+/// Offsets into the frame buffer, by name.
+#[wasm_bindgen(js_name = frameLayout)]
+pub fn frame_layout() -> Result<JsValue, JsError> {
+    use offsets::*;
+    let pairs: Vec<(&str, usize)> = vec![
+        ("t", T), ("x", X), ("y", Y), ("yaw", YAW), ("vx", VX), ("vy", VY), ("omega", OMEGA),
+        ("comHeight", COM_HEIGHT), ("totalLoad", TOTAL_LOAD), ("failed", FAILED),
+        ("stanceCount", STANCE_COUNT), ("pendulum", PENDULUM), ("spine", SPINE),
+        ("supportCount", SUPPORT_COUNT), ("support", SUPPORT), ("limbs", LIMBS),
+        ("phase", PHASE), ("paw", PAW), ("target", TARGET), ("touchdown", TOUCHDOWN),
+        ("load", LOAD), ("force", FORCE), ("phaseTime", PHASE_TIME), ("lateral", LATERAL), ("limbStride", LIMB_STRIDE),
+        ("length", LEN), ("tracePoints", TRACE_POINTS),
+    ];
+    to_js(&pairs.into_iter().collect::<BTreeMap<_, _>>())
+}
+
+/// The turning strategies and their maxima (the paper's), for the figures view.
+#[wasm_bindgen]
+pub fn strategies() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        name: &'static str,
+        title: &'static str,
+        unit: &'static str,
+        max: f64,
+    }
+    let rows: Vec<Row> = Strategy::ALL.iter().map(|s| Row { name: s.name(), title: s.title(), unit: s.unit(), max: s.max() }).collect();
+    to_js(&rows)
+}
+
+/// Courses the pilot can follow.
+#[wasm_bindgen]
+pub fn courses() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: &'static str,
+        name: &'static str,
+        description: &'static str,
+        radius: Option<f64>,
+    }
+    to_js(&vec![
+        Row { id: "point", name: "To a point", description: "Click the canvas: the animal walks to that point.", radius: None },
+        Row { id: "corner", name: "Corner in a 40 x 40 cm arena", description: "Along a wall 8 cm from it, then a 90-degree left turn rounded to 6 cm, as in open-field arenas.", radius: None },
+        Row { id: "circle", name: "Circle", description: "One counter-clockwise lap of a circle of the given radius.", radius: Some(DEFAULT_RADIUS) },
+        Row { id: "eight", name: "Figure eight", description: "A left lap, then a right lap, of circles of the given radius.", radius: Some(DEFAULT_RADIUS) },
+    ])
+}
+
+/// The pilot's policies.
+#[wasm_bindgen]
+pub fn policies() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: String,
+        name: String,
+        description: String,
+    }
+    let kinds = Strategy::ALL.map(PolicyKind::Fixed).into_iter().chain([PolicyKind::Paper, PolicyKind::Best]);
+    let rows: Vec<Row> = kinds
+        .map(|k| {
+            let name = match k {
+                PolicyKind::Fixed(s) => format!("{} only", s.title()),
+                PolicyKind::Paper => "Paper: by speed".into(),
+                PolicyKind::Best => "Best configuration".into(),
+            };
+            Row { id: k.id(), name, description: k.describe() }
+        })
+        .collect();
+    to_js(&rows)
+}
+
+/// What the pilot can be turning with; `tag` colours the COM trace (0: no pilot).
+#[wasm_bindgen]
+pub fn configurations() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        tag: u8,
+        id: &'static str,
+        name: &'static str,
+    }
+    let rows: Vec<Row> = std::iter::once(Row { tag: 0, id: "manual", name: "No pilot" })
+        .chain(CONFIGURATIONS.iter().map(|c| Row { tag: c.tag(), id: c.id, name: c.name }))
+        .collect();
+    to_js(&rows)
+}
+
+/// Example schedules: {id, name, description, start (controls), schedule (the object)}.
+#[wasm_bindgen(js_name = exampleSchedules)]
+pub fn example_schedules() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: &'static str,
+        name: &'static str,
+        description: &'static str,
+        start: Controls,
+        /// The schedule as JSON text (`JSON.parse` it).
+        text: &'static str,
+    }
+    let rows: Vec<Row> = schedule::examples()
+        .into_iter()
+        .map(|(id, name, description, json)| Row { id, name, description, start: schedule::example_start(id), text: json })
+        .collect();
+    let out = js_sys::Array::new();
+    for r in &rows {
+        let o = to_js(r)?;
+        let parsed = js_sys::JSON::parse(r.text).map_err(|_| js_err(format!("example schedule '{}' is not JSON", r.id)))?;
+        js_sys::Reflect::set(&o, &JsValue::from_str("schedule"), &parsed).map_err(|_| js_err("cannot build the example list"))?;
+        out.push(&o);
+    }
+    Ok(out.into())
+}
+
+/// Largest push impulse (g cm/s).
+#[wasm_bindgen(js_name = pushLimit)]
+pub fn push_limit() -> f64 {
+    MAX_PUSH
+}
