@@ -51,12 +51,12 @@ fn bad_input_gets_one_line_naming_parameter_value_and_range() {
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.contains(want), "{args:?}: {err}");
     };
-    one(&["steer"], "missing --course: valid values are point:X,Y, corner, circle:R, eight");
+    one(&["steer"], "missing --course: valid range is one of point:X,Y, corner, circle:R, eight");
     one(&["steer", "--course", "circle:1"], "invalid radius = 1: valid range is [2, 100] cm");
-    one(&["steer", "--course", "square"], "invalid course");
-    one(&["steer", "--course", "corner", "--policy", "fastest"], "invalid policy");
+    one(&["steer", "--course", "square"], "invalid course = 'square': valid range is one of point:X,Y, corner");
+    one(&["steer", "--course", "corner", "--policy", "fastest"], "invalid policy = 'fastest': valid range is one of fixed:bending");
     one(&["steer", "--course", "corner", "--cruise", "5000"], "invalid cruise = 5000: valid range is [60, 1120] dyn");
-    one(&["steer", "--course", "corner", "--adapt-speed", "maybe"], "invalid adapt-speed = 'maybe': valid values are yes | no");
+    one(&["steer", "--course", "corner", "--adapt-speed", "maybe"], "invalid adapt-speed = 'maybe': valid range is one of yes, no");
     one(&["steer", "--course", "corner", "--max-time", "0"], "invalid max-time = 0: valid range is (0, 10000] s");
     one(&["sequence"], "missing --schedule");
     one(&["sequence", "--schedule", "/nonexistent/s.json"], "cannot read --schedule");

@@ -96,9 +96,9 @@ fn bad_opposed_input_is_one_line_with_exit_2_and_writes_nothing() {
     let grid = ["--propulsion", "850:850:1", "--t", "0:1:2", "--s", "0:1:3", "--axial-shift", "1", "--out", o];
     let with = |extra: &[&'static str]| -> Vec<&str> { [&["sweep"][..], extra, &grid[..]].concat() };
     for (args, wanted) in [
-        (with(&["--opposed", "lateral-force"]), "invalid opposed = 'lateral-force': valid form is two different strategies joined by +"),
-        (with(&["--opposed", "lateral-force+lateral-force"]), "invalid opposed = 'lateral-force+lateral-force': the two strategies must differ"),
-        (with(&["--opposed", "lateral-force+wiggle"]), "invalid opposed = 'wiggle': valid values are bending, lateral-force, lateral-shift"),
+        (with(&["--opposed", "lateral-force"]), "invalid opposed = 'lateral-force': valid range is two different strategies joined by +"),
+        (with(&["--opposed", "lateral-force+lateral-force"]), "invalid opposed = 'lateral-force+lateral-force': valid range is two different strategies joined by +"),
+        (with(&["--opposed", "lateral-force+wiggle"]), "invalid opposed = 'wiggle': valid range is one of bending, lateral-force, lateral-shift"),
         (with(&["--opposed", "lateral-force+lateral-shift", "--pair", "bending+lateral-force"]), "give one of --strategy, --pair and --opposed"),
         (with(&["--opposed", "lateral-force+lateral-shift", "--intensity", "0:1:2"]), "--intensity is for --strategy sweeps"),
         // The second strategy's negative extreme is checked like any value: h = 0.5 cm here.
@@ -126,7 +126,7 @@ fn bad_sweep_input_is_one_line_with_exit_2_and_writes_nothing() {
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500", "--intensity", "0:1:2", "--axial-shift", "0", "--out", o], "propulsion = '300:500'"),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:3:2", "--axial-shift", "0", "--out", o], "bending = 3"),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:1:2", "--axial-shift", "0", "--shard", "4/3", "--out", o], "shard = '4/3'"),
-        (vec!["sweep", "--pair", "bending+bending", "--propulsion", "300:500:2", "--t", "0:1:2", "--s", "0:1:2", "--axial-shift", "0", "--out", o], "must differ"),
+        (vec!["sweep", "--pair", "bending+bending", "--propulsion", "300:500:2", "--t", "0:1:2", "--s", "0:1:2", "--axial-shift", "0", "--out", o], "invalid pair = 'bending+bending': valid range is two different strategies"),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:1:2", "--out", o], "missing --axial-shift"),
     ] {
         let (code, _, err) = quadturn(&args);

@@ -74,7 +74,7 @@ fn bad_input_is_an_error_naming_parameter_value_and_range() {
     let e = |r: Result<Simulation, JsError>| message(r.err().expect("an error"));
     assert_eq!(e(Simulation::new(num(&[("propulsion", -5.0)]))), "invalid propulsion = -5: valid range is [10, 2000] dyn");
     assert!(e(Simulation::new(num(&[("wobble", 1.0)]))).starts_with("unknown parameter 'wobble'"));
-    assert!(e(Simulation::new(obj(&[("bending", JsValue::from_str("abc"))]))).contains("bending = 'abc': not a number"));
+    assert!(e(Simulation::new(obj(&[("bending", JsValue::from_str("abc"))]))).contains("invalid bending = 'abc': valid range is a number in [-2, 2] rad"));
     assert!(e(Simulation::new(num(&[("lateral-shift", 1.0)]))).starts_with("invalid lateral-shift = 1"));
     let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
     assert_eq!(message(sim.set_control("bending", 3.0).unwrap_err()), "invalid bending = 3: valid range is [-2, 2] rad");

@@ -1,11 +1,22 @@
 //! What every command shares: option scanning, numbers with their ranges in error messages,
 //! and the model options (Table 1, the step and the readings of ambiguous points).
 
-use crate::model::params::{spec_by_name, BendingCom, BendingFrame, DisplacementReference, Group, Params, TABLE};
+use crate::model::params::{spec_by_name, BendingCom, BendingFrame, DisplacementReference, Group, ParamError, Params, TABLE};
 
 /// Bad command-line input: printed as one line on stderr, exit code 2.
 #[derive(Debug, PartialEq)]
 pub struct UsageError(pub String);
+
+impl From<ParamError> for UsageError {
+    fn from(e: ParamError) -> Self {
+        UsageError(e.to_string())
+    }
+}
+
+/// `invalid NAME = 'TEXT': valid range is RANGE`, the one error style (`ParamError`).
+pub(crate) fn invalid(name: &str, text: &str, range: &str) -> UsageError {
+    ParamError::text(name, text, range.into()).into()
+}
 
 pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
     ("displacement-reference", &["touchdown", "nominal-target"], "where the extension limit D is measured from"),
@@ -16,7 +27,7 @@ pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
 pub(crate) fn parse_number(name: &str, text: &str, range: &str) -> Result<f64, UsageError> {
     text.trim()
         .parse::<f64>()
-        .map_err(|_| UsageError(format!("invalid {name} = '{text}': not a number; valid range is {range}")))
+        .map_err(|_| invalid(name, text, &format!("a number in {range}")))
 }
 
 /// What an option takes.
@@ -95,17 +106,17 @@ pub(crate) fn apply_model_option(params: &mut Params, name: &str, value: &str) -
         return Ok(true);
     }
     if VARIANT_FLAGS.iter().any(|v| v.0 == name) {
-        set_variant(params, name, value).map_err(UsageError)?;
+        set_variant(params, name, value)?;
         return Ok(true);
     }
     Ok(false)
 }
 
-fn set_variant(params: &mut Params, name: &str, value: &str) -> Result<(), String> {
+fn set_variant(params: &mut Params, name: &str, value: &str) -> Result<(), UsageError> {
     let v = &mut params.variant;
     let bad = || {
-        let values = VARIANT_FLAGS.iter().find(|f| f.0 == name).map_or(String::new(), |f| f.1.join(" | "));
-        format!("invalid {name} = '{value}': valid values are {values}")
+        let values = VARIANT_FLAGS.iter().find(|f| f.0 == name).map_or(String::new(), |f| f.1.join(", "));
+        invalid(name, value, &format!("one of {values}"))
     };
     match (name, value) {
         ("displacement-reference", "touchdown") => v.displacement_reference = DisplacementReference::Touchdown,

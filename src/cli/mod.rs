@@ -181,7 +181,7 @@ mod tests {
     fn bad_input_names_parameter_value_and_range() {
         assert_eq!(err("run --propulsion -5"), "invalid propulsion = -5: valid range is [10, 2000] dyn");
         assert_eq!(err("run --propulsion NaN"), "invalid propulsion = NaN: valid range is [10, 2000] dyn");
-        assert_eq!(err("run --propulsion abc"), "invalid propulsion = 'abc': not a number; valid range is [10, 2000] dyn");
+        assert_eq!(err("run --propulsion abc"), "invalid propulsion = 'abc': valid range is a number in [10, 2000] dyn");
         assert!(err("run --propulsion 330 --lateral-shift 1").starts_with("invalid lateral-shift = 1: valid range is (-1, 1) cm"));
         assert!(err("run --propulsion 330 --frobnicate 3").starts_with("unknown option --frobnicate: valid options are --propulsion"));
         assert_eq!(err("run"), "missing --propulsion: valid range is [10, 2000] dyn");
@@ -189,9 +189,22 @@ mod tests {
         assert_eq!(err("run --propulsion 330 --duration 0"), "invalid duration = 0: valid range is (0, 100000] s");
         assert_eq!(err("run --propulsion 330 --propulsion 400"), "--propulsion given twice: give each option once");
         assert!(err("walk").starts_with("unknown command 'walk'"));
+        // Text values are quoted as typed, never NaN.
+        assert_eq!(err("steer --course zigzag"), "invalid course = 'zigzag': valid range is one of point:X,Y, corner, circle:R, eight or eight:R");
+        assert_eq!(err("steer --course corner --policy magic"), "invalid policy = 'magic': valid range is one of fixed:bending, fixed:lateral-force, fixed:lateral-shift, paper, best");
+        assert_eq!(err("steer --course circle:big"), "invalid radius = 'big': valid range is a number (in course 'circle:big')");
+        assert_eq!(err("sweep --strategy twist"), "invalid strategy = 'twist': valid range is one of bending, lateral-force, lateral-shift");
+        assert_eq!(err("sweep --pair bending+bending"), "invalid pair = 'bending+bending': valid range is two different strategies joined by +");
+        assert_eq!(
+            err("sweep --strategy bending --propulsion 1:2 --intensity 0:1:3 --axial-shift 1 --out x.csv"),
+            "invalid propulsion = '1:2': valid range is A:B:N, N values from A to B inclusive, N from 1 to 1000"
+        );
+        for cmd in ["steer --course zigzag", "steer --course corner --policy magic", "sweep --strategy twist", "run --propulsion abc"] {
+            assert!(!err(cmd).contains("NaN"), "{cmd}");
+        }
         assert_eq!(
             err("run --propulsion 330 --bending-com middle"),
-            "invalid bending-com = 'middle': valid values are mass-centre | apex"
+            "invalid bending-com = 'middle': valid range is one of mass-centre, apex"
         );
     }
 

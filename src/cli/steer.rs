@@ -1,7 +1,7 @@
 //! The `steer`, `steer-map` and `sequence` commands: a course under a policy, the turning map
 //! the pilot reads, and a schedule of control changes.
 
-use super::args::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
 use crate::output::write_atomic;
 use crate::steering::course::{CourseSpec, DEFAULT_RADIUS};
 use crate::model::params::{spec_by_name, Group, ParamError, Params, TABLE};
@@ -70,7 +70,7 @@ fn scan_with_model(args: &[String], opts: &[&str], known: &dyn Fn(&str) -> Optio
 }
 
 const MAX_TIME_RANGE: &str = "(0, 10000] s";
-const YES_NO: &str = "yes | no";
+const YES_NO: &str = "yes, no";
 
 pub fn parse_steer(args: &[String]) -> Result<SteerArgs, UsageError> {
     let opts = ["course", "policy", "cruise", "adapt-speed", "max-time", "trajectory"];
@@ -85,7 +85,7 @@ pub fn parse_steer(args: &[String]) -> Result<SteerArgs, UsageError> {
     };
     let (pairs, params) = scan_with_model(args, &opts, &known, &[])?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
-    let course = CourseSpec::parse(&get("course").ok_or_else(|| usage(format!("missing --course: valid values are {}", CourseSpec::NAMES)))?).map_err(err)?;
+    let course = CourseSpec::parse(&get("course").ok_or_else(|| usage(format!("missing --course: valid range is one of {}", CourseSpec::NAMES)))?).map_err(err)?;
     let kind = PolicyKind::parse(&get("policy").unwrap_or_else(|| "paper".into())).map_err(err)?;
     let cruise = match get("cruise") {
         Some(v) => parse_number("cruise", &v, "the turning map's propulsion range, dyn")?,
@@ -95,7 +95,7 @@ pub fn parse_steer(args: &[String]) -> Result<SteerArgs, UsageError> {
         None => None,
         Some("yes") => Some(true),
         Some("no") => Some(false),
-        Some(v) => return Err(usage(format!("invalid adapt-speed = '{v}': valid values are {YES_NO}"))),
+        Some(v) => return Err(invalid("adapt-speed", v, &format!("one of {YES_NO}"))),
     };
     let policy = Policy::new(kind, cruise, adapt).map_err(err)?;
     let max_time = match get("max-time") {

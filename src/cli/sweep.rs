@@ -2,9 +2,9 @@
 //! written whole or not at all (results are kept in memory, written to a temporary file and
 //! renamed, so an interrupted run leaves no half-written file).
 
-use super::args::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
 use crate::model::params::Params;
-use crate::experiments::sweep::{self, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER};
+use crate::experiments::sweep::{self, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER, RANGE_FORM};
 use crate::output::{write_atomic, Progress};
 use std::path::{Path, PathBuf};
 
@@ -29,7 +29,6 @@ pub struct FiguresArgs {
     pub grid: usize,
 }
 
-const RANGE_FORM: &str = "A:B:N (N values from A to B inclusive)";
 const PAIR_FORM: &str = "two strategies joined by + (bending+lateral-force)";
 const OPPOSED_FORM: &str = "two different strategies joined by + (lateral-force+lateral-shift: the first at +t s Max1, the second at -t (1 - s) Max2)";
 
@@ -38,11 +37,11 @@ fn usage(msg: String) -> UsageError {
 }
 
 fn strategy(name: &str, text: &str) -> Result<Strategy, UsageError> {
-    Strategy::parse(text).ok_or_else(|| usage(format!("invalid {name} = '{text}': valid values are bending, lateral-force, lateral-shift")))
+    Strategy::parse(text).ok_or_else(|| invalid(name, text, "one of bending, lateral-force, lateral-shift"))
 }
 
 fn range(name: &str, text: &str) -> Result<Vec<f64>, UsageError> {
-    sweep::parse_range(name, text).map_err(|_| usage(format!("invalid {name} = '{text}': valid form is {RANGE_FORM} with N from 1 to 1000")))
+    Ok(sweep::parse_range(name, text)?)
 }
 
 pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
@@ -66,7 +65,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     names.extend(model_option_names());
     let (pairs, _) = scan(args, &known, &names, false)?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
-    let need = |n: &str, form: &str| get(n).ok_or_else(|| usage(format!("missing --{n}: valid form is {form}")));
+    let need = |n: &str, form: &str| get(n).ok_or_else(|| usage(format!("missing --{n}: valid range is {form}")));
     let mut base = Params::default();
     for (name, value) in &pairs {
         if !value_opts.contains(&name.as_str()) {
@@ -75,10 +74,10 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     }
     let two = |name: &str, form: &str| -> Result<Option<(Strategy, Strategy)>, UsageError> {
         let Some(p) = get(name) else { return Ok(None) };
-        let (a, b) = p.split_once('+').ok_or_else(|| usage(format!("invalid {name} = '{p}': valid form is {form}")))?;
+        let (a, b) = p.split_once('+').ok_or_else(|| invalid(name, &p, form))?;
         let (a, b) = (strategy(name, a)?, strategy(name, b)?);
         if a == b {
-            return Err(usage(format!("invalid {name} = '{p}': the two strategies must differ")));
+            return Err(invalid(name, &p, "two different strategies joined by +"));
         }
         Ok(Some((a, b)))
     };
@@ -86,7 +85,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
         (Some(s), None, None) => Kind::Single(strategy("strategy", &s)?),
         (None, Some((a, b)), None) => Kind::Pair(a, b),
         (None, None, Some((a, b))) => Kind::Opposed(a, b),
-        (None, None, None) => return Err(usage("missing --strategy, --pair or --opposed: valid values are bending, lateral-force, lateral-shift, or two joined by + such as bending+lateral-force".into())),
+        (None, None, None) => return Err(usage("missing --strategy, --pair or --opposed: valid range is one of bending, lateral-force, lateral-shift, or two joined by + such as bending+lateral-force".into())),
         _ => return Err(usage("give one of --strategy, --pair and --opposed, not several".into())),
     };
     let propulsion = range("propulsion", &need("propulsion", RANGE_FORM)?)?;
@@ -114,7 +113,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     let shard = match get("shard") {
         None => None,
         Some(t) => {
-            let bad = || usage(format!("invalid shard = '{t}': valid form is K/N with 1 <= K <= N"));
+            let bad = || invalid("shard", &t, "K/N with 1 <= K <= N");
             let (k, n) = t.split_once('/').ok_or_else(bad)?;
             let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
             if k == 0 || n == 0 || k > n {

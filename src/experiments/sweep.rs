@@ -116,9 +116,12 @@ impl CellResult {
     }
 }
 
+/// The form of a range, for error messages.
+pub const RANGE_FORM: &str = "A:B:N, N values from A to B inclusive, N from 1 to 1000";
+
 /// `A:B:N`: N evenly spaced values from A to B inclusive.
 pub fn parse_range(name: &str, text: &str) -> Result<Vec<f64>, ParamError> {
-    let bad = || ParamError::new(name, f64::NAN, "A:B:N with numbers A, B and a count N of 1 to 1000".into());
+    let bad = || ParamError::text(name, text, RANGE_FORM.into());
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b, n] = parts[..] else { return Err(bad()) };
     let (a, b): (f64, f64) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
@@ -178,7 +181,7 @@ impl SweepSpec {
         if let Some((p, q)) = self.kind.two() {
             if p == q {
                 let name = if matches!(self.kind, Kind::Opposed(..)) { "opposed" } else { "pair" };
-                return Err(ParamError::new(name, f64::NAN, "two different strategies".into()));
+                return Err(ParamError::text(name, &format!("{}+{}", p.name(), q.name()), "two different strategies joined by +".into()));
             }
             for &t in &self.intensity {
                 check_unit("t", t)?;

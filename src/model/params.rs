@@ -304,19 +304,26 @@ fn fmt_num(x: f64) -> String {
     }
 }
 
-/// A parameter value outside its valid range. Its message names the parameter, the value and
-/// the range.
+/// A value outside its valid range, or not of a valid form. Its message is the one error style
+/// of every front door: `invalid NAME = VALUE: valid range is RANGE`, with the value as given
+/// (a number as parsed, text in quotes as typed).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     pub name: String,
-    pub value: f64,
+    /// The value as given: a number, or text in single quotes.
+    pub value: String,
     pub range: String,
     pub note: Option<String>,
 }
 
 impl ParamError {
+    /// A number out of range.
     pub fn new(name: &str, value: f64, range: String) -> Self {
-        ParamError { name: name.to_string(), value, range, note: None }
+        ParamError { name: name.to_string(), value: format!("{value}"), range, note: None }
+    }
+    /// Text that is not a valid value (a name, a list, a malformed number), quoted as typed.
+    pub fn text(name: &str, text: &str, range: String) -> Self {
+        ParamError { name: name.to_string(), value: format!("'{text}'"), range, note: None }
     }
     fn with_note(mut self, note: String) -> Self {
         self.note = Some(note);

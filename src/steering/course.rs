@@ -51,10 +51,10 @@ impl CourseSpec {
 
     /// `corner`, `circle:R`, `eight`, `eight:R`, `point:X,Y` (the CLI's spelling).
     pub fn parse(text: &str) -> Result<CourseSpec, ParamError> {
-        let bad = || ParamError::new("course", f64::NAN, format!("one of {}", CourseSpec::NAMES));
+        let bad = || ParamError::text("course", text, format!("one of {}", CourseSpec::NAMES));
         let (name, arg) = text.split_once(':').map_or((text, None), |(a, b)| (a, Some(b)));
         let number = |what: &str, s: &str| -> Result<f64, ParamError> {
-            s.trim().parse::<f64>().map_err(|_| ParamError::new(what, f64::NAN, format!("a number in course '{text}'")))
+            s.trim().parse::<f64>().map_err(|_| ParamError::text(what, s, format!("a number (in course '{text}')")))
         };
         let spec = match (name, arg) {
             ("corner", None) => CourseSpec::Corner,

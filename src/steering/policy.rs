@@ -27,7 +27,7 @@ impl PolicyKind {
     pub const NAMES: &'static str = "fixed:bending, fixed:lateral-force, fixed:lateral-shift, paper, best";
 
     pub fn parse(text: &str) -> Result<PolicyKind, ParamError> {
-        let bad = || ParamError::new("policy", f64::NAN, format!("one of {}", PolicyKind::NAMES));
+        let bad = || ParamError::text("policy", text, format!("one of {}", PolicyKind::NAMES));
         match text {
             "paper" => Ok(PolicyKind::Paper),
             "best" => Ok(PolicyKind::Best),

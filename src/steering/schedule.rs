@@ -190,7 +190,7 @@ impl<'de> Deserialize<'de> for Value {
 
 fn number(v: &Value, at: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, ScheduleError> {
     let range = format!("[{lo}, {hi}]{unit}");
-    let x = v.as_f64().ok_or_else(|| ScheduleError(format!("invalid {at} = {v}: not a number; valid range is {range}")))?;
+    let x = v.as_f64().ok_or_else(|| ScheduleError(format!("invalid {at} = {v}: valid range is a number in {range}")))?;
     if (lo..=hi).contains(&x) {
         Ok(x)
     } else {
@@ -250,12 +250,12 @@ fn parse_step(i: usize, v: &Value, body: &Body) -> Result<Step, ScheduleError> {
         (None, Some(l)) => {
             let name = l.as_str().unwrap_or("");
             let limb = Limb::ALL.into_iter().find(|x| x.name() == name).ok_or_else(|| {
-                ScheduleError(format!("invalid {} = {l}: valid limbs are LF, RF, LH, RH", at("touchdown")))
+                ScheduleError(format!("invalid {} = {l}: valid range is one of LF, RF, LH, RH", at("touchdown")))
             })?;
             let (lo, hi) = COUNT_RANGE;
             let c = obj.get("count").ok_or_else(|| ScheduleError(format!("missing {}: the touchdown's number, {lo} to {hi}", at("count"))))?;
             let count = c.as_f64().filter(|n| n.fract() == 0.0 && (lo as f64..=hi as f64).contains(n)).ok_or_else(|| {
-                ScheduleError(format!("invalid {} = {c}: valid values are whole numbers {lo} to {hi}", at("count")))
+                ScheduleError(format!("invalid {} = {c}: valid range is whole numbers {lo} to {hi}", at("count")))
             })? as u32;
             let phase = match obj.get("phase") {
                 None => 0.0,
@@ -281,7 +281,7 @@ fn parse_step(i: usize, v: &Value, body: &Body) -> Result<Step, ScheduleError> {
             ScheduleError(format!("unknown control {}: valid controls are {}", at(&format!("set.{name}")), controls.join(", ")))
         })?;
         let where_ = at(&format!("set.{}", spec.name));
-        let x = value.as_f64().ok_or_else(|| ScheduleError(format!("invalid {where_} = {value}: not a number; valid range is {}", spec.range_text())))?;
+        let x = value.as_f64().ok_or_else(|| ScheduleError(format!("invalid {where_} = {value}: valid range is a number in {}", spec.range_text())))?;
         // Each value on its own, against the table and this body (|s| < h, a < D): every value
         // a ramp passes through then lies between two valid ones, and so is valid too.
         let mut p = Params { body: *body, ..Params::default() };
@@ -588,7 +588,7 @@ mod tests {
         assert_eq!(e(r#"{"steps": [{"t": -1, "set": {"bending": 0.1}}]}"#), "invalid steps[0].t = -1: valid range is [0, 100000] s");
         assert_eq!(e(r#"{"steps": [{"t": 1, "set": {"bending": 5}}]}"#), "steps[0].set.bending: invalid bending = 5: valid range is [-2, 2] rad");
         assert!(e(r#"{"steps": [{"t": 1, "set": {"speed": 5}}]}"#).starts_with("unknown control steps[0].set.speed: valid controls are propulsion"));
-        assert_eq!(e(r#"{"steps": [{"touchdown": "LX", "count": 1, "set": {"bending": 0}}]}"#), "invalid steps[0].touchdown = \"LX\": valid limbs are LF, RF, LH, RH");
+        assert_eq!(e(r#"{"steps": [{"touchdown": "LX", "count": 1, "set": {"bending": 0}}]}"#), "invalid steps[0].touchdown = \"LX\": valid range is one of LF, RF, LH, RH");
         assert!(e(r#"{"steps": [{"touchdown": "LF", "count": 0, "set": {"bending": 0}}]}"#).contains("steps[0].count = 0"));
         assert!(e(r#"{"steps": [{"touchdown": "LF", "count": 2, "phase": 1, "set": {"bending": 0}}]}"#).contains("[0, 1)"));
         assert!(e(r#"{"steps": [{"t": 1}]}"#).starts_with("missing steps[0].set"));

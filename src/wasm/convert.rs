@@ -39,7 +39,7 @@ pub(super) fn params_from_js(value: JsValue) -> Result<Params, JsError> {
                 js_err(format!("unknown parameter '{name}': valid names are {}", names.join(", ")))
             })?;
             let x = v.as_f64().ok_or_else(|| {
-                js_err(format!("invalid {} = {}: not a number; valid range is {}", spec.name, js_text(&v), spec.range_text()))
+                js_err(format!("invalid {} = {}: valid range is a number in {}", spec.name, js_text(&v), spec.range_text()))
             })?;
             p.set(spec.id, x);
         }
@@ -69,5 +69,5 @@ pub(super) fn number_field(obj: &JsValue, key: &str, range: &str) -> Result<Opti
     if v.is_undefined() || v.is_null() {
         return Ok(None);
     }
-    v.as_f64().map(Some).ok_or_else(|| js_err(format!("invalid {key} = {}: not a number; valid range is {range}", js_text(&v))))
+    v.as_f64().map(Some).ok_or_else(|| js_err(format!("invalid {key} = {}: valid range is a number in {range}", js_text(&v))))
 }

@@ -39,17 +39,17 @@ fn goal_from_js(goal: &JsValue, sim: &dynamics::Simulation, default_cruise: f64)
         "corner" => CourseSpec::Corner,
         "circle" => CourseSpec::Circle { radius: radius()? },
         "eight" => CourseSpec::Eight { radius: radius()? },
-        other => return Err(js_err(format!("invalid course = '{other}': valid courses are point, corner, circle, eight"))),
+        other => return Err(js_err(ParamError::text("course", other, "one of point, corner, circle, eight".into()))),
     };
     spec.validate().map_err(js_err)?;
     let policy_id = get_field(goal, "policy").as_string().unwrap_or_else(|| "paper".into());
-    let kind = PolicyKind::parse(&policy_id).map_err(|_| js_err(format!("invalid policy = '{policy_id}': valid policies are {}", PolicyKind::NAMES)))?;
+    let kind = PolicyKind::parse(&policy_id).map_err(js_err)?;
     let cruise = number_field(goal, "cruise", "the turning map's propulsion range, dyn")?.unwrap_or(default_cruise);
     let adapt = get_field(goal, "adaptSpeed");
     let adapt = if adapt.is_undefined() || adapt.is_null() {
         None
     } else {
-        Some(adapt.as_bool().ok_or_else(|| js_err(format!("invalid adaptSpeed = {}: valid values are true, false", js_text(&adapt))))?)
+        Some(adapt.as_bool().ok_or_else(|| js_err(format!("invalid adaptSpeed = {}: valid range is one of true, false", js_text(&adapt))))?)
     };
     Ok((spec, Policy::new(kind, cruise, adapt).map_err(js_err)?))
 }

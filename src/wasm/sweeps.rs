@@ -36,7 +36,7 @@ pub fn sweep_group(base: JsValue, cells: JsValue) -> Result<JsValue, JsError> {
             if v.is_undefined() {
                 continue;
             }
-            let x = v.as_f64().ok_or_else(|| js_err(format!("cells[{k}]: invalid {} = {}: not a number", st.name(), js_text(&v))))?;
+            let x = v.as_f64().ok_or_else(|| js_err(format!("invalid cells[{k}].{} = {}: valid range is a number", st.name(), js_text(&v))))?;
             st.apply(&mut c, x);
         }
         out.push(Cell { index: k, controls: c, intensity: 0.0, s: None });
