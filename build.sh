@@ -37,6 +37,15 @@ need_wasm_pack() {
     fi
 }
 
+need_lint_tools() {
+    for tool in rustfmt clippy; do
+        if ! cargo "${tool/rustfmt/fmt}" --version >/dev/null 2>&1; then
+            say "installing the $tool component"
+            rustup component add "$tool"
+        fi
+    done
+}
+
 need_chromium() {
     if [ ! -x /usr/bin/chromium ]; then
         say "installing Debian's chromium"
@@ -74,6 +83,11 @@ case "${1:-build}" in
         ;;
     test)
         need_wasm_target
+        need_lint_tools
+        # The house rules first: formatting (rustfmt.toml) and lints, native and wasm.
+        cargo fmt --check
+        cargo clippy --release --all-targets -- -D warnings
+        cargo clippy --profile wasm --lib --tests --target wasm32-unknown-unknown -- -D warnings
         cargo test --release --lib --bins --tests --examples
         cargo test --release --doc
         build_web

@@ -3,8 +3,8 @@
 //! (with axial shift), on every core; medians of 5 runs in one process.
 
 use quadturn::experiments::figures::{FIG7_AXIAL, PROPULSION};
-use quadturn::model::params::Params;
 use quadturn::experiments::sweep::{self, linspace, Kind, Strategy, SweepSpec};
+use quadturn::model::params::Params;
 use std::time::Instant;
 
 fn median(mut v: Vec<f64>) -> f64 {

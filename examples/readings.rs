@@ -15,9 +15,18 @@ fn best(variant: Variant, strategy: usize, f0: f64, a: f64) -> String {
         p.controls.propulsion = f0;
         p.controls.axial_shift = a;
         let v = match strategy {
-            0 => { p.controls.bending = 2.0 * x; 2.0 * x }
-            1 => { p.controls.lateral_force = 500.0 * x; 500.0 * x }
-            _ => { p.controls.lateral_shift = 0.95 * x; 0.95 * x }
+            0 => {
+                p.controls.bending = 2.0 * x;
+                2.0 * x
+            }
+            1 => {
+                p.controls.lateral_force = 500.0 * x;
+                500.0 * x
+            }
+            _ => {
+                p.controls.lateral_shift = 0.95 * x;
+                0.95 * x
+            }
         };
         let o = run(&p, &Protocol::for_params(&p)).unwrap();
         if let (true, Some(c)) = (o.stable, o.curvature) {

@@ -87,11 +87,8 @@ fn the_inner_forelimb_stays_down_longer_the_sharper_the_turn() {
         (Strategy::LateralForce, 330.0, 1.0, steps(250.0, 5)),
         (Strategy::LateralShift, 850.0, 0.4, steps(0.5, 5)),
     ] {
-        let turns: Vec<(f64, f64)> = column(s, f0, a, &grid)
-            .iter()
-            .filter_map(|c| Some((c.steady_curvature()?, c.duty_ratio_fore?)))
-            .filter(|(k, _)| *k > 0.01)
-            .collect();
+        let turns: Vec<(f64, f64)> =
+            column(s, f0, a, &grid).iter().filter_map(|c| Some((c.steady_curvature()?, c.duty_ratio_fore?))).filter(|(k, _)| *k > 0.01).collect();
         assert!(turns.len() >= 3, "{s:?}: {turns:?}");
         for w in turns.windows(2) {
             assert!(w[0].1 > 1.0 && w[1].1 > w[0].1 - 1e-3, "{s:?}: ratio must exceed 1 and rise: {turns:?}");

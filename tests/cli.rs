@@ -5,11 +5,7 @@ use std::process::Command;
 
 fn quadturn(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_quadturn")).args(args).output().expect("binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
+    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
 }
 
 #[test]
@@ -17,7 +13,9 @@ fn json_run_has_every_documented_key() {
     let (code, out, err) = quadturn(&["run", "--propulsion", "330", "--lateral-force", "100", "--axial-shift", "1", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
-    for key in ["stable", "failure", "speed", "curvature", "curvature_spread", "stride_frequency", "duty_factors", "duty_ratio_fore", "duty_ratio_hind", "params"] {
+    for key in
+        ["stable", "failure", "speed", "curvature", "curvature_spread", "stride_frequency", "duty_factors", "duty_ratio_fore", "duty_ratio_hind", "params"]
+    {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["stable"], true);

@@ -2,17 +2,13 @@
 
 mod common;
 // The same tests under Node: `wasm-pack test --node` (tests/wasm.rs has the wasm-only ones).
+use common::*;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
-use common::*;
 
 #[test]
 fn halving_the_step_changes_speed_and_curvature_by_less_than_one_percent() {
-    for c in [
-        controls(330.0, 0.0, 100.0, 0.0, 1.0),
-        controls(100.0, 0.5, 0.0, 0.0, 1.0),
-        controls(850.0, 0.0, 0.0, 0.3, 0.4),
-    ] {
+    for c in [controls(330.0, 0.0, 100.0, 0.0, 1.0), controls(100.0, 0.5, 0.0, 0.0, 1.0), controls(850.0, 0.0, 0.0, 0.3, 0.4)] {
         let dt = quadturn::Params::default().numerics.dt;
         let (a, b) = (outcome_at_dt(c, dt), outcome_at_dt(c, dt / 2.0));
         assert!(a.stable && b.stable, "{c:?}");
@@ -40,7 +36,18 @@ fn the_standard_run_matches_its_fixture_bit_for_bit() {
     let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/standard_run.json")).unwrap();
     let o = outcome(controls(330.0, 0.0, 100.0, 0.0, 1.0));
     let got = serde_json::to_value(&o).unwrap();
-    for key in ["stable", "speed", "curvature", "curvature_spread", "stride_frequency", "duty_factors", "duty_ratio_fore", "duty_ratio_hind", "strides_measured", "duration"] {
+    for key in [
+        "stable",
+        "speed",
+        "curvature",
+        "curvature_spread",
+        "stride_frequency",
+        "duty_factors",
+        "duty_ratio_fore",
+        "duty_ratio_hind",
+        "strides_measured",
+        "duration",
+    ] {
         assert_eq!(got[key], fixture[key], "{key}");
     }
 }

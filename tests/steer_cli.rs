@@ -16,13 +16,18 @@ fn steer_reports_json_and_writes_the_trajectory() {
     let (code, out, err) = quadturn(&["steer", "--course", "corner", "--policy", "best", "--trajectory", csv.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    for key in ["course", "policy", "ending", "reached", "time_to_goal", "fell", "path_error_rms", "path_error_max", "progress", "mean_speed", "configuration_time"] {
+    for key in
+        ["course", "policy", "ending", "reached", "time_to_goal", "fell", "path_error_rms", "path_error_max", "progress", "mean_speed", "configuration_time"]
+    {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["reached"], true);
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next().unwrap(), "t,x,y,yaw,speed,progress,path_error,desired_curvature,configuration,propulsion,bending,lateral_force,lateral_shift,axial_shift");
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,x,y,yaw,speed,progress,path_error,desired_curvature,configuration,propulsion,bending,lateral_force,lateral_shift,axial_shift"
+    );
     let rows: Vec<&str> = lines.collect();
     // One row per 10-ms control tick on the course.
     let t_goal = v["time_to_goal"].as_f64().unwrap();

@@ -2,13 +2,13 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
-use quadturn::steering::course::CourseSpec;
-use quadturn::steering::schedule::{self, Schedule};
+use quadturn::model::strategy::Strategy;
 use quadturn::steering::configuration::CONFIGURATIONS;
+use quadturn::steering::course::CourseSpec;
 use quadturn::steering::course_run::{run_course, Ending};
 use quadturn::steering::policy::{Policy, PolicyKind, DEFAULT_CRUISE};
+use quadturn::steering::schedule::{self, Schedule};
 use quadturn::steering::turning_map::{map_row, turning_map, MAP_PROPULSION};
-use quadturn::model::strategy::Strategy;
 use quadturn::{Controls, Params, Simulation};
 
 fn policy(id: &str) -> Policy {
@@ -127,7 +127,10 @@ fn every_example_schedule_runs_without_a_fall() {
 
 #[test]
 fn a_push_changes_the_velocity_by_impulse_over_mass_and_a_hard_one_fells() {
-    let p = Params { controls: Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+    let p = Params {
+        controls: Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() },
+        ..Params::default()
+    };
     let mut sim = Simulation::new(&p).unwrap();
     sim.advance(3.0);
     let v0 = sim.state().vel;

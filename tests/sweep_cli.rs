@@ -31,7 +31,19 @@ fn a_sweep_is_deterministic_and_its_shards_merge_back_exactly() {
     assert_eq!(whole, sweep(&tmp("again.csv"), &[]));
     let lines: Vec<&str> = whole.lines().collect();
     assert_eq!(lines.len(), 1 + 2 * 3 * 4);
-    for col in ["propulsion", "bending", "lateral_force", "lateral_shift", "axial_shift", "stable", "failure", "speed", "curvature", "duty_ratio_fore", "duty_ratio_hind"] {
+    for col in [
+        "propulsion",
+        "bending",
+        "lateral_force",
+        "lateral_shift",
+        "axial_shift",
+        "stable",
+        "failure",
+        "speed",
+        "curvature",
+        "duty_ratio_fore",
+        "duty_ratio_hind",
+    ] {
         assert!(lines[0].split(',').any(|c| c == col), "missing column {col}");
     }
     assert!(lines.iter().skip(1).any(|l| l.contains(",true,")) && lines.iter().skip(1).any(|l| l.contains(",false,")));
@@ -50,7 +62,21 @@ fn a_sweep_is_deterministic_and_its_shards_merge_back_exactly() {
 #[test]
 fn json_output_and_pair_sweeps() {
     let out = tmp("pair.json");
-    let (code, _, err) = quadturn(&["sweep", "--pair", "bending+lateral-force", "--propulsion", "330:330:1", "--t", "0:0.2:2", "--s", "0:1:3", "--axial-shift", "1", "--out", out.to_str().unwrap()]);
+    let (code, _, err) = quadturn(&[
+        "sweep",
+        "--pair",
+        "bending+lateral-force",
+        "--propulsion",
+        "330:330:1",
+        "--t",
+        "0:0.2:2",
+        "--s",
+        "0:1:3",
+        "--axial-shift",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let cells = v.as_array().unwrap();
@@ -70,7 +96,21 @@ fn csv_rows(text: &str) -> Vec<std::collections::HashMap<String, String>> {
 #[test]
 fn an_opposed_sweep_gives_the_second_strategy_the_negative_sign_and_each_cell_is_its_run() {
     let out = tmp("opposed.csv");
-    let (code, _, err) = quadturn(&["sweep", "--opposed", "lateral-force+lateral-shift", "--propulsion", "850:850:1", "--t", "0.5:0.5:1", "--s", "0:1:3", "--axial-shift", "1", "--out", out.to_str().unwrap()]);
+    let (code, _, err) = quadturn(&[
+        "sweep",
+        "--opposed",
+        "lateral-force+lateral-shift",
+        "--propulsion",
+        "850:850:1",
+        "--t",
+        "0.5:0.5:1",
+        "--s",
+        "0:1:3",
+        "--axial-shift",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("lateral-force-vs-lateral-shift") && err.contains("3 cells"), "{err}");
     let text = std::fs::read_to_string(&out).unwrap();
@@ -84,7 +124,9 @@ fn an_opposed_sweep_gives_the_second_strategy_the_negative_sign_and_each_cell_is
     let (code, json, err) = quadturn(&["run", "--propulsion", "850", "--lateral-force", "125", "--lateral-shift", "-0.2475", "--axial-shift", "1", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
-    for (csv_name, json_name) in [("curvature", "curvature"), ("speed", "speed"), ("duty_ratio_fore", "duty_ratio_fore"), ("duty_ratio_hind", "duty_ratio_hind")] {
+    for (csv_name, json_name) in
+        [("curvature", "curvature"), ("speed", "speed"), ("duty_ratio_fore", "duty_ratio_fore"), ("duty_ratio_hind", "duty_ratio_hind")]
+    {
         assert_eq!(Some(col(1, csv_name)), v[json_name].as_f64(), "{csv_name}");
     }
 }
@@ -97,14 +139,37 @@ fn bad_opposed_input_is_one_line_with_exit_2_and_writes_nothing() {
     let with = |extra: &[&'static str]| -> Vec<&str> { [&["sweep"][..], extra, &grid[..]].concat() };
     for (args, wanted) in [
         (with(&["--opposed", "lateral-force"]), "invalid opposed = 'lateral-force': valid range is two different strategies joined by +"),
-        (with(&["--opposed", "lateral-force+lateral-force"]), "invalid opposed = 'lateral-force+lateral-force': valid range is two different strategies joined by +"),
+        (
+            with(&["--opposed", "lateral-force+lateral-force"]),
+            "invalid opposed = 'lateral-force+lateral-force': valid range is two different strategies joined by +",
+        ),
         (with(&["--opposed", "lateral-force+wiggle"]), "invalid opposed = 'wiggle': valid range is one of bending, lateral-force, lateral-shift"),
         (with(&["--opposed", "lateral-force+lateral-shift", "--pair", "bending+lateral-force"]), "give one of --strategy, --pair and --opposed"),
         (with(&["--opposed", "lateral-force+lateral-shift", "--intensity", "0:1:2"]), "--intensity is for --strategy sweeps"),
         // The second strategy's negative extreme is checked like any value: h = 0.5 cm here.
         (with(&["--opposed", "lateral-force+lateral-shift", "--half-width", "0.5"]), "invalid lateral-shift = -0.99: valid range is (-0.5, 0.5) cm"),
-        (vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--t", "0:1.5:2", "--s", "0:1:3", "--axial-shift", "1", "--out", o], "invalid t = 1.5: valid range is [0, 1]"),
-        (vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--t", "0:1:2", "--s", "-1:1:3", "--axial-shift", "1", "--out", o], "invalid s = -1: valid range is [0, 1]"),
+        (
+            vec![
+                "sweep",
+                "--opposed",
+                "bending+lateral-force",
+                "--propulsion",
+                "850:850:1",
+                "--t",
+                "0:1.5:2",
+                "--s",
+                "0:1:3",
+                "--axial-shift",
+                "1",
+                "--out",
+                o,
+            ],
+            "invalid t = 1.5: valid range is [0, 1]",
+        ),
+        (
+            vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--t", "0:1:2", "--s", "-1:1:3", "--axial-shift", "1", "--out", o],
+            "invalid s = -1: valid range is [0, 1]",
+        ),
         (vec!["sweep", "--opposed", "bending+lateral-force", "--propulsion", "850:850:1", "--s", "0:1:3", "--axial-shift", "1", "--out", o], "missing --t"),
         (vec!["sweep", "--opposed", "--propulsion", "850:850:1"], "--opposed needs a value"),
     ] {
@@ -125,8 +190,14 @@ fn bad_sweep_input_is_one_line_with_exit_2_and_writes_nothing() {
         (vec!["sweep", "--strategy", "wiggle", "--propulsion", "1:2:2", "--intensity", "0:1:2", "--axial-shift", "0", "--out", o], "strategy = 'wiggle'"),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500", "--intensity", "0:1:2", "--axial-shift", "0", "--out", o], "propulsion = '300:500'"),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:3:2", "--axial-shift", "0", "--out", o], "bending = 3"),
-        (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:1:2", "--axial-shift", "0", "--shard", "4/3", "--out", o], "shard = '4/3'"),
-        (vec!["sweep", "--pair", "bending+bending", "--propulsion", "300:500:2", "--t", "0:1:2", "--s", "0:1:2", "--axial-shift", "0", "--out", o], "invalid pair = 'bending+bending': valid range is two different strategies"),
+        (
+            vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:1:2", "--axial-shift", "0", "--shard", "4/3", "--out", o],
+            "shard = '4/3'",
+        ),
+        (
+            vec!["sweep", "--pair", "bending+bending", "--propulsion", "300:500:2", "--t", "0:1:2", "--s", "0:1:2", "--axial-shift", "0", "--out", o],
+            "invalid pair = 'bending+bending': valid range is two different strategies",
+        ),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:1:2", "--out", o], "missing --axial-shift"),
     ] {
         let (code, _, err) = quadturn(&args);
@@ -142,7 +213,23 @@ fn figures_writes_every_figure_with_its_data() {
     let dir = tmp("figures");
     let (code, _, err) = quadturn(&["figures", "--out", dir.to_str().unwrap(), "--grid", "4"]);
     assert_eq!(code, 0, "{err}");
-    for f in ["fig5.svg", "fig6.svg", "fig7.svg", "fig8.svg", "fig9.svg", "fig10.svg", "fig11.svg", "antagonistic.svg", "fig5_bending.csv", "fig6.csv", "fig9.csv", "fig10.csv", "fig11.csv", "antagonistic.csv", "README.md"] {
+    for f in [
+        "fig5.svg",
+        "fig6.svg",
+        "fig7.svg",
+        "fig8.svg",
+        "fig9.svg",
+        "fig10.svg",
+        "fig11.svg",
+        "antagonistic.svg",
+        "fig5_bending.csv",
+        "fig6.csv",
+        "fig9.csv",
+        "fig10.csv",
+        "fig11.csv",
+        "antagonistic.csv",
+        "README.md",
+    ] {
         let text = std::fs::read_to_string(dir.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert!(text.len() > 100, "{f} too short");
         if f.ends_with(".svg") {

@@ -2,10 +2,10 @@
 
 mod common;
 // The same tests under Node: `wasm-pack test --node` (tests/wasm.rs has the wasm-only ones).
-#[cfg(target_arch = "wasm32")]
-use wasm_bindgen_test::wasm_bindgen_test as test;
 use common::*;
 use quadturn::Controls;
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
 
 #[test]
 fn each_strategy_turns_left_where_the_paper_says_it_works() {

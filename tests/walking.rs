@@ -2,9 +2,9 @@
 
 mod common;
 // The same tests under Node: `wasm-pack test --node` (tests/wasm.rs has the wasm-only ones).
+use common::*;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
-use common::*;
 
 fn assert_straight_and_symmetric(f0: f64, a: f64) -> f64 {
     let o = outcome(controls(f0, 0.0, 0.0, 0.0, a));

@@ -120,7 +120,18 @@ fn the_standard_run_equals_the_native_one() {
     let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/standard_run.json")).unwrap();
     let o = run_protocol(num(&[("propulsion", 330.0), ("lateral-force", 100.0), ("axial-shift", 1.0)]), None).unwrap();
     let o: serde_json::Value = serde_wasm_bindgen::from_value(o).unwrap();
-    for key in ["stable", "speed", "curvature", "curvature_spread", "stride_frequency", "duty_factors", "duty_ratio_fore", "duty_ratio_hind", "strides_measured", "duration"] {
+    for key in [
+        "stable",
+        "speed",
+        "curvature",
+        "curvature_spread",
+        "stride_frequency",
+        "duty_factors",
+        "duty_ratio_fore",
+        "duty_ratio_hind",
+        "strides_measured",
+        "duration",
+    ] {
         assert_eq!(o[key], fixture[key], "{key}");
     }
 }

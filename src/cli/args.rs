@@ -25,9 +25,7 @@ pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
 ];
 
 pub(crate) fn parse_number(name: &str, text: &str, range: &str) -> Result<f64, UsageError> {
-    text.trim()
-        .parse::<f64>()
-        .map_err(|_| invalid(name, text, &format!("a number in {range}")))
+    text.trim().parse::<f64>().map_err(|_| invalid(name, text, &format!("a number in {range}")))
 }
 
 /// What an option takes.
@@ -129,4 +127,3 @@ fn set_variant(params: &mut Params, name: &str, value: &str) -> Result<(), Usage
     }
     Ok(())
 }
-

@@ -8,9 +8,9 @@ mod run;
 mod steer;
 mod sweep;
 
+use crate::model::params::{Group, TABLE};
 pub use args::UsageError;
 use args::VARIANT_FLAGS;
-use crate::model::params::{Group, TABLE};
 use std::fmt::Write as _;
 
 /// What the command line asked for.
@@ -163,16 +163,12 @@ mod tests {
 
     #[test]
     fn parses_controls_and_flags() {
-        let Command::Run(r) = parse(&args("run --propulsion 330 --lateral-force=100 --axial-shift 1 --json")).unwrap() else {
-            panic!()
-        };
+        let Command::Run(r) = parse(&args("run --propulsion 330 --lateral-force=100 --axial-shift 1 --json")).unwrap() else { panic!() };
         assert_eq!(r.params.controls.propulsion, 330.0);
         assert_eq!(r.params.controls.lateral_force, 100.0);
         assert_eq!(r.params.controls.axial_shift, 1.0);
         assert!(r.json && r.duration.is_none());
-        let Command::Run(r) = parse(&args("run --propulsion 330 --bending -0.5 --bending-frame body")).unwrap() else {
-            panic!()
-        };
+        let Command::Run(r) = parse(&args("run --propulsion 330 --bending -0.5 --bending-frame body")).unwrap() else { panic!() };
         assert_eq!(r.params.controls.bending, -0.5);
         assert_eq!(r.params.variant.bending_frame, BendingFrame::Body);
     }
@@ -191,7 +187,10 @@ mod tests {
         assert!(err("walk").starts_with("unknown command 'walk'"));
         // Text values are quoted as typed, never NaN.
         assert_eq!(err("steer --course zigzag"), "invalid course = 'zigzag': valid range is one of point:X,Y, corner, circle:R, eight or eight:R");
-        assert_eq!(err("steer --course corner --policy magic"), "invalid policy = 'magic': valid range is one of fixed:bending, fixed:lateral-force, fixed:lateral-shift, paper, best");
+        assert_eq!(
+            err("steer --course corner --policy magic"),
+            "invalid policy = 'magic': valid range is one of fixed:bending, fixed:lateral-force, fixed:lateral-shift, paper, best"
+        );
         assert_eq!(err("steer --course circle:big"), "invalid radius = 'big': valid range is a number (in course 'circle:big')");
         assert_eq!(err("sweep --strategy twist"), "invalid strategy = 'twist': valid range is one of bending, lateral-force, lateral-shift");
         assert_eq!(err("sweep --pair bending+bending"), "invalid pair = 'bending+bending': valid range is two different strategies joined by +");
@@ -202,10 +201,7 @@ mod tests {
         for cmd in ["steer --course zigzag", "steer --course corner --policy magic", "sweep --strategy twist", "run --propulsion abc"] {
             assert!(!err(cmd).contains("NaN"), "{cmd}");
         }
-        assert_eq!(
-            err("run --propulsion 330 --bending-com middle"),
-            "invalid bending-com = 'middle': valid range is one of mass-centre, apex"
-        );
+        assert_eq!(err("run --propulsion 330 --bending-com middle"), "invalid bending-com = 'middle': valid range is one of mass-centre, apex");
     }
 
     #[test]

@@ -78,7 +78,12 @@ pub fn summary(o: &Outcome) -> String {
     let _ = writeln!(
         s,
         "protocol: warm-up {:.2} s, ramp {:.2} s, settle {:.2} s, measure {:.2} s (total {:.2} s, dt {} s)",
-        p.warmup, p.ramp, p.settle, p.measure, p.total(), o.params.numerics.dt
+        p.warmup,
+        p.ramp,
+        p.settle,
+        p.measure,
+        p.total(),
+        o.params.numerics.dt
     );
     match (&o.failure, o.failure_stage) {
         (Some(f), Some(stage)) => {
@@ -112,4 +117,3 @@ pub fn summary(o: &Outcome) -> String {
 pub fn json(o: &Outcome) -> String {
     serde_json::to_string_pretty(o).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
-

@@ -2,14 +2,14 @@
 //! the pilot reads, and a schedule of control changes.
 
 use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
-use crate::output::write_atomic;
-use crate::steering::course::{CourseSpec, DEFAULT_RADIUS};
 use crate::model::params::{spec_by_name, Group, ParamError, Params, TABLE};
-use crate::steering::schedule::{self, Schedule};
+use crate::output::write_atomic;
 use crate::steering::configuration::CONFIGURATIONS;
+use crate::steering::course::{CourseSpec, DEFAULT_RADIUS};
 use crate::steering::course_run::{self, TrajectoryPoint};
 use crate::steering::policy::{Policy, PolicyKind, DEFAULT_CRUISE};
 use crate::steering::report;
+use crate::steering::schedule::{self, Schedule};
 use crate::steering::turning_map;
 use std::path::{Path, PathBuf};
 
@@ -85,7 +85,8 @@ pub fn parse_steer(args: &[String]) -> Result<SteerArgs, UsageError> {
     };
     let (pairs, params) = scan_with_model(args, &opts, &known, &[])?;
     let get = |n: &str| pairs.iter().find(|(k, _)| k == n).and_then(|(_, v)| v.clone());
-    let course = CourseSpec::parse(&get("course").ok_or_else(|| usage(format!("missing --course: valid range is one of {}", CourseSpec::NAMES)))?).map_err(err)?;
+    let course =
+        CourseSpec::parse(&get("course").ok_or_else(|| usage(format!("missing --course: valid range is one of {}", CourseSpec::NAMES)))?).map_err(err)?;
     let kind = PolicyKind::parse(&get("policy").unwrap_or_else(|| "paper".into())).map_err(err)?;
     let cruise = match get("cruise") {
         Some(v) => parse_number("cruise", &v, "the turning map's propulsion range, dyn")?,
@@ -143,7 +144,13 @@ pub fn steer_report(a: &ReportArgs) -> i32 {
     match report::write(&a.out) {
         Ok(table) => {
             print!("{table}");
-            eprintln!("steer-report: {} courses x 5 policies x {} cruise speeds in {:.1} s, written to {}", report::COURSES.len(), report::CRUISES.len(), t0.elapsed().as_secs_f64(), a.out.display());
+            eprintln!(
+                "steer-report: {} courses x 5 policies x {} cruise speeds in {:.1} s, written to {}",
+                report::COURSES.len(),
+                report::CRUISES.len(),
+                t0.elapsed().as_secs_f64(),
+                a.out.display()
+            );
             0
         }
         Err(e) => {

@@ -3,8 +3,8 @@
 //! renamed, so an interrupted run leaves no half-written file).
 
 use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
-use crate::model::params::Params;
 use crate::experiments::sweep::{self, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER, RANGE_FORM};
+use crate::model::params::Params;
 use crate::output::{write_atomic, Progress};
 use std::path::{Path, PathBuf};
 
@@ -106,10 +106,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
         }
     };
     let axial_text = need("axial-shift", "A[,B,...] cm")?;
-    let axial_shift = axial_text
-        .split(',')
-        .map(|x| parse_number("axial-shift", x, "[0, 2] cm"))
-        .collect::<Result<Vec<f64>, _>>()?;
+    let axial_shift = axial_text.split(',').map(|x| parse_number("axial-shift", x, "[0, 2] cm")).collect::<Result<Vec<f64>, _>>()?;
     let shard = match get("shard") {
         None => None,
         Some(t) => {

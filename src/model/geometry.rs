@@ -113,11 +113,8 @@ impl Geometry {
         let shift = DVec2::new(-controls.axial_shift, -controls.lateral_shift);
         let limbs = Limb::ALL.map(|limb| {
             let side = if limb.is_left() { 1.0 } else { -1.0 };
-            let (segment, x, d) = if limb.is_fore() {
-                (fore, 0.5 * body.length, body.max_displacement - controls.axial_shift)
-            } else {
-                (hind, 0.0, body.max_displacement)
-            };
+            let (segment, x, d) =
+                if limb.is_fore() { (fore, 0.5 * body.length, body.max_displacement - controls.axial_shift) } else { (hind, 0.0, body.max_displacement) };
             let local = DVec2::new(x, side * body.half_width);
             LimbGeometry {
                 target: apex + segment.apply(local),

@@ -26,7 +26,12 @@ impl Steering {
     pub fn new(params: &Params) -> Steering {
         let stride = estimated_stride_period(params);
         let start = Protocol { warmup: 3.0 * stride, ramp: 3.0 * stride, settle: 0.0, measure: 0.0 };
-        Steering { target: params.controls, applied: params.controls.with_asymmetry_gain(0.0), start, slew_time: [SLEW_TIME; 5] }
+        Steering {
+            target: params.controls,
+            applied: params.controls.with_asymmetry_gain(0.0),
+            start,
+            slew_time: [SLEW_TIME; 5],
+        }
     }
 
     /// Let the controls cross their range in these times (s, > 0; in the order propulsion,
@@ -122,7 +127,10 @@ mod tests {
 
     #[test]
     fn each_control_slews_at_its_own_rate() {
-        let p = Params { controls: Controls { propulsion: 300.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let p = Params {
+            controls: Controls { propulsion: 300.0, axial_shift: 1.0, ..Controls::default() },
+            ..Params::default()
+        };
         let mut s = Steering::new(&p);
         s.set_slew_times([2.0, 1.0, 2.0, 4.0, 4.0]);
         let t = s.start_end() + 1.0;

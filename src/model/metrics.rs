@@ -17,9 +17,7 @@ pub fn menger_curvature(a: DVec2, b: DVec2, c: DVec2) -> Option<f64> {
 
 /// Touchdowns of one limb inside [t0, t1].
 pub fn touchdowns(events: &[LimbEvent], limb: Limb, t0: f64, t1: f64) -> impl Iterator<Item = &LimbEvent> {
-    events
-        .iter()
-        .filter(move |e| e.limb == limb && e.kind == Transition::Touchdown && e.t >= t0 && e.t <= t1)
+    events.iter().filter(move |e| e.limb == limb && e.kind == Transition::Touchdown && e.t >= t0 && e.t <= t1)
 }
 
 /// Duty factor of a limb over the complete strides (touchdown to touchdown) inside [t0, t1]:
@@ -100,11 +98,7 @@ pub fn measure_window(events: &[LimbEvent], reference: Limb, t0: f64, t1: f64) -
 /// Measure the last `strides` complete strides of `reference` (a live readout); None until
 /// there are that many.
 pub fn recent(events: &[LimbEvent], reference: Limb, strides: usize) -> Option<WindowMetrics> {
-    let tds: Vec<f64> = events
-        .iter()
-        .filter(|e| e.limb == reference && e.kind == Transition::Touchdown)
-        .map(|e| e.t)
-        .collect();
+    let tds: Vec<f64> = events.iter().filter(|e| e.limb == reference && e.kind == Transition::Touchdown).map(|e| e.t).collect();
     if strides == 0 || tds.len() < strides + 1 {
         return None;
     }

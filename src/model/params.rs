@@ -233,6 +233,7 @@ const fn open(mut s: ParamSpec, min_exclusive: bool, max_exclusive: bool) -> Par
 use Group::{Body as B, Controls as C, Numerics as N};
 
 /// The parameter table. Controls first, in the order the paper introduces them.
+#[rustfmt::skip]
 pub const TABLE: &[ParamSpec] = &[
     row(ParamId::Propulsion, "propulsion", "F0", "dyn", 330.0, (10.0, 2000.0), 10.0, C,
         "propulsion force of each limb in stance; sets the speed (about 0.03 cm/s per dyn)"),
@@ -405,8 +406,9 @@ impl Controls {
         let h = body.half_width;
         if self.lateral_shift.abs() >= h {
             let s = spec(ParamId::LateralShift);
-            return Err(ParamError::new(s.name, self.lateral_shift, format!("(-{h}, {h}) cm"))
-                .with_note("|lateral shift| must stay below the half width h".into()));
+            return Err(
+                ParamError::new(s.name, self.lateral_shift, format!("(-{h}, {h}) cm")).with_note("|lateral shift| must stay below the half width h".into())
+            );
         }
         // The forelimb stance excursion D - a must stay positive.
         let d = body.max_displacement;
@@ -431,10 +433,7 @@ impl Controls {
     /// Direction of the commanded turn: the sign (+1 left, -1 right) of the first non-zero
     /// of bending, lateral force and lateral shift; +1 when all are zero.
     pub fn turn_sign(&self) -> f64 {
-        [self.bending, self.lateral_force, self.lateral_shift]
-            .into_iter()
-            .find(|v| *v != 0.0)
-            .map_or(1.0, |v| v.signum())
+        [self.bending, self.lateral_force, self.lateral_shift].into_iter().find(|v| *v != 0.0).map_or(1.0, |v| v.signum())
     }
 
     /// The mirror image: every turning asymmetry with its sign flipped.
@@ -453,6 +452,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[rustfmt::skip]
     fn table_lists_every_id_once_and_defaults_are_valid() {
         let ids = [
             ParamId::Propulsion, ParamId::Bending, ParamId::LateralForce, ParamId::LateralShift,
@@ -470,10 +470,7 @@ mod tests {
     #[test]
     fn table_one_defaults() {
         let b = Body::default();
-        assert_eq!(
-            (b.length, b.height, b.half_width, b.max_displacement, b.mass, b.friction, b.gravity),
-            (10.0, 3.0, 1.0, 5.0, 25.0, 100.0, 1000.0)
-        );
+        assert_eq!((b.length, b.height, b.half_width, b.max_displacement, b.mass, b.friction, b.gravity), (10.0, 3.0, 1.0, 5.0, 25.0, 100.0, 1000.0));
     }
 
     #[test]

@@ -285,11 +285,7 @@ fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol) -> Outcome {
     // Curvature is measured at LF touchdowns (Methods), at RF for the mirror-image right turn.
     let reference = if params.controls.turn_sign() < 0.0 { Limb::RF } else { Limb::LF };
     let straight = measure_window(events, reference, 0.5 * protocol.warmup, protocol.warmup).map(|m| m.speed);
-    let window = if failure.is_none() {
-        measure_window(events, reference, protocol.measure_start(), protocol.total())
-    } else {
-        None
-    };
+    let window = if failure.is_none() { measure_window(events, reference, protocol.measure_start(), protocol.total()) } else { None };
     let (curv, spread) = match window.as_ref().and_then(|w| mean_and_spread(&w.curvatures)) {
         Some((c, s)) => (Some(c), Some(s)),
         None => (None, None),

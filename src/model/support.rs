@@ -147,7 +147,11 @@ impl SupportLine {
 
     /// Rate of change of the projection's offset along the line (1/s).
     pub fn offset_rate(&self, vel: DVec2) -> f64 {
-        if self.length > 0.0 { vel.dot(self.along) / self.length } else { 0.0 }
+        if self.length > 0.0 {
+            vel.dot(self.along) / self.length
+        } else {
+            0.0
+        }
     }
 }
 

@@ -19,8 +19,18 @@ pub struct Configuration {
 /// The configurations the pilot can use. Their index + 1 is their tag (0: no pilot).
 pub const CONFIGURATIONS: [Configuration; 5] = [
     Configuration { id: "bending", name: "Body bending", axial_shift: 1.0, parts: &[(Strategy::Bending, 1.0)] },
-    Configuration { id: "lateral-force", name: "Lateral force", axial_shift: 1.0, parts: &[(Strategy::LateralForce, 1.0)] },
-    Configuration { id: "lateral-shift", name: "Lateral shift", axial_shift: 0.4, parts: &[(Strategy::LateralShift, 1.0)] },
+    Configuration {
+        id: "lateral-force",
+        name: "Lateral force",
+        axial_shift: 1.0,
+        parts: &[(Strategy::LateralForce, 1.0)],
+    },
+    Configuration {
+        id: "lateral-shift",
+        name: "Lateral shift",
+        axial_shift: 0.4,
+        parts: &[(Strategy::LateralShift, 1.0)],
+    },
     Configuration {
         id: "bending+lateral-force",
         name: "Bending + lateral force",

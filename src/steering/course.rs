@@ -141,16 +141,12 @@ impl Course {
                 let origin = DVec2::new(4.0, c);
                 let walls = [DVec2::new(0.0, 0.0), DVec2::new(ARENA, 0.0), DVec2::new(ARENA, ARENA), DVec2::new(0.0, ARENA)];
                 let arena = walls.map(|w| frame(w - origin));
-                (
-                    vec![Piece::Line(straight1), Piece::Arc(FRAC_PI_2 * CORNER_RADIUS, 1.0 / CORNER_RADIUS), Piece::Line(straight2)],
-                    Some(arena),
-                )
+                (vec![Piece::Line(straight1), Piece::Arc(FRAC_PI_2 * CORNER_RADIUS, 1.0 / CORNER_RADIUS), Piece::Line(straight2)], Some(arena))
             }
             CourseSpec::Circle { radius } => (vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius)], None),
-            CourseSpec::Eight { radius } => (
-                vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius), Piece::Arc(2.0 * PI * radius, -1.0 / radius)],
-                None,
-            ),
+            CourseSpec::Eight { radius } => {
+                (vec![Piece::Line(LEAD_IN), Piece::Arc(2.0 * PI * radius, 1.0 / radius), Piece::Arc(2.0 * PI * radius, -1.0 / radius)], None)
+            }
         };
         let (mut points, mut curvature) = (vec![frame(DVec2::ZERO)], vec![0.0]);
         let (mut p, mut psi) = (DVec2::ZERO, 0.0_f64);
@@ -211,9 +207,7 @@ impl Course {
     /// Largest |curvature| of the path between samples i and the one `ahead` cm further on.
     pub fn curvature_ahead(&self, i: usize, ahead: f64) -> f64 {
         let n = ((ahead / SAMPLE).ceil() as usize).max(1);
-        self.curvature[i.min(self.curvature.len() - 1)..(i + n + 1).min(self.curvature.len())]
-            .iter()
-            .fold(0.0, |m, k| m.max(k.abs()))
+        self.curvature[i.min(self.curvature.len() - 1)..(i + n + 1).min(self.curvature.len())].iter().fold(0.0, |m, k| m.max(k.abs()))
     }
 
     /// The point `ahead` cm along the path from sample i; past the end, along its last tangent.

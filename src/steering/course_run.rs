@@ -215,5 +215,9 @@ fn inside(q: &[glam::DVec2; 4], p: glam::DVec2) -> bool {
 
 /// The limb whose touchdowns measure a turn toward `sign`.
 pub fn reference_limb(sign: f64) -> Limb {
-    if sign < 0.0 { Limb::RF } else { Limb::LF }
+    if sign < 0.0 {
+        Limb::RF
+    } else {
+        Limb::LF
+    }
 }

@@ -14,4 +14,5 @@ pub mod policy;
 pub mod report;
 pub mod schedule;
 pub mod turning_map;
+#[rustfmt::skip]
 mod turning_map_data;

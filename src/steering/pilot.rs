@@ -107,7 +107,11 @@ impl Pilot {
         } else {
             let total = self.course.points[0].distance(self.course.end());
             let left = sim.state().pos.distance(self.course.end());
-            if total > 0.0 { (1.0 - left / total).clamp(0.0, 1.0) } else { 1.0 }
+            if total > 0.0 {
+                (1.0 - left / total).clamp(0.0, 1.0)
+            } else {
+                1.0
+            }
         }
     }
 
@@ -141,11 +145,7 @@ impl Pilot {
             return;
         }
         let events = sim.events();
-        let new_touchdown = events
-            .iter()
-            .rev()
-            .take_while(|e| e.t > self.seen_until)
-            .any(|e: &LimbEvent| e.kind == Transition::Touchdown && e.limb.is_fore());
+        let new_touchdown = events.iter().rev().take_while(|e| e.t > self.seen_until).any(|e: &LimbEvent| e.kind == Transition::Touchdown && e.limb.is_fore());
         if let Some(last) = events.last() {
             self.seen_until = self.seen_until.max(last.t);
         }
@@ -176,11 +176,7 @@ impl Pilot {
         let policy = &self.policy;
         // Behind the animal, pure pursuit asks for little; turn as sharply as it can instead.
         let wanted = if alpha.abs() > std::f64::consts::FRAC_PI_2 { f64::INFINITY } else { 2.0 * alpha.sin().abs() / dist };
-        let ahead = if self.course.follow_path() {
-            self.course.curvature_ahead(i, ANTICIPATE_BASE + ANTICIPATE_TIME * speed)
-        } else {
-            0.0
-        };
+        let ahead = if self.course.follow_path() { self.course.curvature_ahead(i, ANTICIPATE_BASE + ANTICIPATE_TIME * speed) } else { 0.0 };
         let need = wanted.max(ahead) * HEADROOM;
         let f0 = if policy.adapt_speed { choose_propulsion(map, &policy.kind, policy.cruise, need) } else { policy.cruise };
         let kappa = wanted.min(policy.kind.capacity(map, f0));
@@ -212,10 +208,17 @@ fn choose_propulsion(map: &TurningMap, kind: &PolicyKind, cruise: f64, need: f64
     if let Some(&p) = levels.iter().rev().find(|&&p| kind.capacity(map, p) >= need) {
         return p;
     }
-    levels.into_iter().fold((cruise, -1.0), |(bp, bc), p| {
-        let c = kind.capacity(map, p);
-        if c > bc { (p, c) } else { (bp, bc) }
-    }).0
+    levels
+        .into_iter()
+        .fold((cruise, -1.0), |(bp, bc), p| {
+            let c = kind.capacity(map, p);
+            if c > bc {
+                (p, c)
+            } else {
+                (bp, bc)
+            }
+        })
+        .0
 }
 
 /// The policy's configuration for curvature kappa at f0: the candidate that needs the smallest
@@ -230,7 +233,11 @@ fn choose_configuration(map: &TurningMap, kind: &PolicyKind, f0: f64, kappa: f64
     }
     let share = |c: usize| {
         let cap = map.capacity(c, f0);
-        if cap <= 0.0 { f64::INFINITY } else { kappa / cap }
+        if cap <= 0.0 {
+            f64::INFINITY
+        } else {
+            kappa / cap
+        }
     };
     cands.into_iter().min_by(|&a, &b| share(a).total_cmp(&share(b))).unwrap_or(0)
 }

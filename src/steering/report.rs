@@ -1,12 +1,12 @@
 //! `quadturn steer-report`: every policy on every course, as a table (CSV and Markdown) and one
 //! SVG per course with the course and each policy's COM path (docs/STEERING.md).
 
+use crate::model::params::Params;
+use crate::model::strategy::Strategy;
 use crate::output::write_atomic;
 use crate::steering::course::{Course, CourseSpec};
-use crate::model::params::Params;
 use crate::steering::course_run::{run_course, Ending, SteerReport, TrajectoryPoint};
 use crate::steering::policy::{Policy, PolicyKind, DEFAULT_CRUISE};
-use crate::model::strategy::Strategy;
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -21,7 +21,8 @@ fn kinds() -> Vec<PolicyKind> {
     Strategy::ALL.map(PolicyKind::Fixed).into_iter().chain([PolicyKind::Paper, PolicyKind::Best]).collect()
 }
 
-const COLOURS: [RGBColor; 5] = [RGBColor(0x8e, 0x44, 0xad), RGBColor(0x16, 0xa0, 0x85), RGBColor(0xd3, 0x54, 0x00), RGBColor(0x1f, 0x5f, 0xbf), RGBColor(0xc0, 0x39, 0x2b)];
+const COLOURS: [RGBColor; 5] =
+    [RGBColor(0x8e, 0x44, 0xad), RGBColor(0x16, 0xa0, 0x85), RGBColor(0xd3, 0x54, 0x00), RGBColor(0x1f, 0x5f, 0xbf), RGBColor(0xc0, 0x39, 0x2b)];
 
 fn num(x: Option<f64>, d: usize) -> String {
     x.map_or("-".into(), |v| format!("{v:.d$}"))
@@ -53,7 +54,8 @@ pub fn write(out: &Path) -> Result<String, String> {
         })
         .collect();
     let runs = runs?;
-    let mut csv = String::from("cruise,course,policy,adapt_speed,ending,time_to_goal,path_error_rms,path_error_max,progress,mean_speed,min_propulsion,configurations\n");
+    let mut csv =
+        String::from("cruise,course,policy,adapt_speed,ending,time_to_goal,path_error_rms,path_error_max,progress,mean_speed,min_propulsion,configurations\n");
     let mut md = String::from("| cruise (dyn) | course | policy | ending | time to goal (s) | path error RMS / max (cm) | progress | mean speed (cm/s) | slowest F0 (dyn) | used (s) |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for (r, _) in &runs {
         let used: Vec<String> = r.configuration_time.iter().map(|(k, t)| format!("{k} {t:.1}")).collect();
@@ -61,15 +63,32 @@ pub fn write(out: &Path) -> Result<String, String> {
             csv,
             "{},{},{},{},{},{},{},{},{:.3},{:.2},{},{}",
             r.cruise,
-            r.course, r.policy, r.adapt_speed, ending(r.ending), num(r.time_to_goal, 2), num(r.path_error_rms, 2), num(r.path_error_max, 2),
-            r.progress, r.mean_speed, r.min_propulsion, used.join("; ")
+            r.course,
+            r.policy,
+            r.adapt_speed,
+            ending(r.ending),
+            num(r.time_to_goal, 2),
+            num(r.path_error_rms, 2),
+            num(r.path_error_max, 2),
+            r.progress,
+            r.mean_speed,
+            r.min_propulsion,
+            used.join("; ")
         );
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {} | {} / {} | {:.2} | {:.1} | {} | {} |",
             r.cruise,
-            r.course, r.policy, ending(r.ending), num(r.time_to_goal, 2), num(r.path_error_rms, 1), num(r.path_error_max, 1),
-            r.progress, r.mean_speed, r.min_propulsion, used.join(", ")
+            r.course,
+            r.policy,
+            ending(r.ending),
+            num(r.time_to_goal, 2),
+            num(r.path_error_rms, 1),
+            num(r.path_error_max, 1),
+            r.progress,
+            r.mean_speed,
+            r.min_propulsion,
+            used.join(", ")
         );
     }
     write_atomic(&out.join("steering.csv"), &csv).map_err(|e| e.to_string())?;
@@ -118,7 +137,11 @@ fn plot(path: &Path, course: &str, cruise: f64, runs: &[&(SteerReport, Vec<Traje
     if let Some(a) = reference.arena {
         let mut pts: Vec<(f64, f64)> = a.iter().map(|p| (p.x, p.y)).collect();
         pts.push(pts[0]);
-        chart.draw_series(LineSeries::new(pts, BLACK.stroke_width(3))).map_err(e)?.label("arena walls").legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], BLACK.stroke_width(3)));
+        chart
+            .draw_series(LineSeries::new(pts, BLACK.stroke_width(3)))
+            .map_err(e)?
+            .label("arena walls")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], BLACK.stroke_width(3)));
     }
     chart
         .draw_series(LineSeries::new(reference.points.iter().map(|p| (p.x, p.y)), BLACK.mix(0.5).stroke_width(6)))
@@ -143,4 +166,3 @@ fn plot(path: &Path, course: &str, cruise: f64, runs: &[&(SteerReport, Vec<Traje
     root.present().map_err(e)?;
     Ok(())
 }
-

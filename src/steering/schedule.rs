@@ -224,9 +224,12 @@ impl Schedule {
         let stride = estimated_stride_period(params);
         self.steps
             .iter()
-            .map(|s| s.ramp + match s.trigger {
-                Trigger::Time(t) => t,
-                Trigger::Touchdown { count, phase, .. } => (count as f64 + phase) * stride,
+            .map(|s| {
+                s.ramp
+                    + match s.trigger {
+                        Trigger::Time(t) => t,
+                        Trigger::Touchdown { count, phase, .. } => (count as f64 + phase) * stride,
+                    }
             })
             .fold(0.0, f64::max)
             + 5.0
@@ -249,14 +252,16 @@ fn parse_step(i: usize, v: &Value, body: &Body) -> Result<Step, ScheduleError> {
         }
         (None, Some(l)) => {
             let name = l.as_str().unwrap_or("");
-            let limb = Limb::ALL.into_iter().find(|x| x.name() == name).ok_or_else(|| {
-                ScheduleError(format!("invalid {} = {l}: valid range is one of LF, RF, LH, RH", at("touchdown")))
-            })?;
+            let limb = Limb::ALL
+                .into_iter()
+                .find(|x| x.name() == name)
+                .ok_or_else(|| ScheduleError(format!("invalid {} = {l}: valid range is one of LF, RF, LH, RH", at("touchdown"))))?;
             let (lo, hi) = COUNT_RANGE;
             let c = obj.get("count").ok_or_else(|| ScheduleError(format!("missing {}: the touchdown's number, {lo} to {hi}", at("count"))))?;
-            let count = c.as_f64().filter(|n| n.fract() == 0.0 && (lo as f64..=hi as f64).contains(n)).ok_or_else(|| {
-                ScheduleError(format!("invalid {} = {c}: valid range is whole numbers {lo} to {hi}", at("count")))
-            })? as u32;
+            let count =
+                c.as_f64()
+                    .filter(|n| n.fract() == 0.0 && (lo as f64..=hi as f64).contains(n))
+                    .ok_or_else(|| ScheduleError(format!("invalid {} = {c}: valid range is whole numbers {lo} to {hi}", at("count"))))? as u32;
             let phase = match obj.get("phase") {
                 None => 0.0,
                 Some(p) => {
@@ -277,9 +282,9 @@ fn parse_step(i: usize, v: &Value, body: &Body) -> Result<Step, ScheduleError> {
     let mut out = Vec::new();
     for (name, value) in set {
         let controls: Vec<&str> = TABLE.iter().filter(|s| s.group == Group::Controls).map(|s| s.name).collect();
-        let spec = spec_by_name(name).filter(|s| s.group == Group::Controls).ok_or_else(|| {
-            ScheduleError(format!("unknown control {}: valid controls are {}", at(&format!("set.{name}")), controls.join(", ")))
-        })?;
+        let spec = spec_by_name(name)
+            .filter(|s| s.group == Group::Controls)
+            .ok_or_else(|| ScheduleError(format!("unknown control {}: valid controls are {}", at(&format!("set.{name}")), controls.join(", "))))?;
         let where_ = at(&format!("set.{}", spec.name));
         let x = value.as_f64().ok_or_else(|| ScheduleError(format!("invalid {where_} = {value}: valid range is a number in {}", spec.range_text())))?;
         // Each value on its own, against the table and this body (|s| < h, a < D): every value
@@ -338,10 +343,14 @@ impl Runner {
         for e in sim.events().iter().filter(|e| e.kind == Transition::Touchdown) {
             last_touchdown[e.limb.index()] = Some(e.t);
         }
-        let due = schedule.steps.iter().map(|s| match s.trigger {
-            Trigger::Time(t) => Some((start + t, start + t)),
-            Trigger::Touchdown { .. } => None,
-        }).collect();
+        let due = schedule
+            .steps
+            .iter()
+            .map(|s| match s.trigger {
+                Trigger::Time(t) => Some((start + t, start + t)),
+                Trigger::Touchdown { .. } => None,
+            })
+            .collect();
         let n = schedule.steps.len();
         Runner {
             schedule,
@@ -375,14 +384,8 @@ impl Runner {
     /// controls for the tick that starts now.
     pub fn update(&mut self, sim: &Simulation) -> Controls {
         let now = sim.time();
-        let new: Vec<(Limb, f64)> = sim
-            .events()
-            .iter()
-            .rev()
-            .take_while(|e| e.t > self.seen_until)
-            .filter(|e| e.kind == Transition::Touchdown)
-            .map(|e| (e.limb, e.t))
-            .collect();
+        let new: Vec<(Limb, f64)> =
+            sim.events().iter().rev().take_while(|e| e.t > self.seen_until).filter(|e| e.kind == Transition::Touchdown).map(|e| (e.limb, e.t)).collect();
         for &(limb, t) in new.iter().rev() {
             let i = limb.index();
             self.counts[i] += 1;
@@ -401,9 +404,7 @@ impl Runner {
             self.seen_until = self.seen_until.max(last.t);
         }
         // Fire in trigger order; a later step overrides an earlier one on the same control.
-        let mut ready: Vec<usize> = (0..self.due.len())
-            .filter(|&k| self.fired[k].is_none() && self.due[k].is_some_and(|(_, at)| at <= now + 1e-12))
-            .collect();
+        let mut ready: Vec<usize> = (0..self.due.len()).filter(|&k| self.fired[k].is_none() && self.due[k].is_some_and(|(_, at)| at <= now + 1e-12)).collect();
         ready.sort_by(|&a, &b| self.due[a].map(|d| d.0).unwrap_or(0.0).total_cmp(&self.due[b].map(|d| d.0).unwrap_or(0.0)).then(a.cmp(&b)));
         for k in ready {
             let (trigger_time, _) = self.due[k].unwrap_or((now, now));
@@ -520,7 +521,12 @@ pub fn run(params: &Params, schedule: &Schedule, duration: f64) -> Result<(Seque
     let report = SequenceReport {
         applied: applied
             .iter()
-            .map(|a| AppliedReport { index: a.index, trigger: schedule.steps[a.index].trigger.describe(), trigger_time: a.trigger_time, applied_at: a.applied_at })
+            .map(|a| AppliedReport {
+                index: a.index,
+                trigger: schedule.steps[a.index].trigger.describe(),
+                trigger_time: a.trigger_time,
+                applied_at: a.applied_at,
+            })
             .collect(),
         not_applied: (0..schedule.steps.len()).filter(|k| !applied.iter().any(|a| a.index == *k)).collect(),
         segments,
@@ -588,7 +594,10 @@ mod tests {
         assert_eq!(e(r#"{"steps": [{"t": -1, "set": {"bending": 0.1}}]}"#), "invalid steps[0].t = -1: valid range is [0, 100000] s");
         assert_eq!(e(r#"{"steps": [{"t": 1, "set": {"bending": 5}}]}"#), "steps[0].set.bending: invalid bending = 5: valid range is [-2, 2] rad");
         assert!(e(r#"{"steps": [{"t": 1, "set": {"speed": 5}}]}"#).starts_with("unknown control steps[0].set.speed: valid controls are propulsion"));
-        assert_eq!(e(r#"{"steps": [{"touchdown": "LX", "count": 1, "set": {"bending": 0}}]}"#), "invalid steps[0].touchdown = \"LX\": valid range is one of LF, RF, LH, RH");
+        assert_eq!(
+            e(r#"{"steps": [{"touchdown": "LX", "count": 1, "set": {"bending": 0}}]}"#),
+            "invalid steps[0].touchdown = \"LX\": valid range is one of LF, RF, LH, RH"
+        );
         assert!(e(r#"{"steps": [{"touchdown": "LF", "count": 0, "set": {"bending": 0}}]}"#).contains("steps[0].count = 0"));
         assert!(e(r#"{"steps": [{"touchdown": "LF", "count": 2, "phase": 1, "set": {"bending": 0}}]}"#).contains("[0, 1)"));
         assert!(e(r#"{"steps": [{"t": 1}]}"#).starts_with("missing steps[0].set"));
@@ -610,7 +619,10 @@ mod tests {
 
     #[test]
     fn timed_steps_apply_exactly_at_their_time_and_ramps_are_linear() {
-        let params = Params { controls: Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let params = Params {
+            controls: Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() },
+            ..Params::default()
+        };
         let s = parse(r#"{"steps": [{"t": 1.234, "set": {"lateral-force": 100}, "ramp": 0.5}, {"t": 2.5, "set": {"propulsion": 200}}]}"#).unwrap();
         let mut sim = Simulation::new(&params).unwrap();
         let mut r = Runner::new(s, &sim);
@@ -637,9 +649,15 @@ mod tests {
 
     #[test]
     fn touchdown_steps_apply_within_one_step_of_the_touchdown_and_phase_delays_them() {
-        let params = Params { controls: Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
-        let s = parse(r#"{"steps": [{"touchdown": "LF", "count": 3, "set": {"bending": 0.1}},
-                                   {"touchdown": "RH", "count": 4, "phase": 0.5, "set": {"lateral-force": 50}}]}"#).unwrap();
+        let params = Params {
+            controls: Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() },
+            ..Params::default()
+        };
+        let s = parse(
+            r#"{"steps": [{"touchdown": "LF", "count": 3, "set": {"bending": 0.1}},
+                                   {"touchdown": "RH", "count": 4, "phase": 0.5, "set": {"lateral-force": 50}}]}"#,
+        )
+        .unwrap();
         let (report, _) = run(&params, &s, 6.0).unwrap();
         assert!(!report.fell);
         let (report_events, sim) = {

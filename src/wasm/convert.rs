@@ -20,9 +20,7 @@ pub(super) fn params_from_js(value: JsValue) -> Result<Params, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(Params::default());
     }
-    let nested = ["body", "controls", "variant", "numerics"]
-        .iter()
-        .any(|k| js_sys::Reflect::has(&value, &JsValue::from_str(k)).unwrap_or(false));
+    let nested = ["body", "controls", "variant", "numerics"].iter().any(|k| js_sys::Reflect::has(&value, &JsValue::from_str(k)).unwrap_or(false));
     let params = if nested {
         serde_wasm_bindgen::from_value::<Params>(value).map_err(|e| js_err(format!("invalid parameters: {e}")))?
     } else {
@@ -38,9 +36,7 @@ pub(super) fn params_from_js(value: JsValue) -> Result<Params, JsError> {
                 let names: Vec<&str> = TABLE.iter().map(|s| s.name).collect();
                 js_err(format!("unknown parameter '{name}': valid names are {}", names.join(", ")))
             })?;
-            let x = v.as_f64().ok_or_else(|| {
-                js_err(format!("invalid {} = {}: valid range is a number in {}", spec.name, js_text(&v), spec.range_text()))
-            })?;
+            let x = v.as_f64().ok_or_else(|| js_err(format!("invalid {} = {}: valid range is a number in {}", spec.name, js_text(&v), spec.range_text())))?;
             p.set(spec.id, x);
         }
         p

@@ -254,7 +254,13 @@ impl Simulation {
             duty_ratio_hind: hind,
             stance_count: self.sim.stance_count(),
             stage: self.steering.stage(t),
-            mode: if self.runner.is_some() { "schedule" } else if self.pilot.is_some() { "goal" } else { "manual" },
+            mode: if self.runner.is_some() {
+                "schedule"
+            } else if self.pilot.is_some() {
+                "goal"
+            } else {
+                "manual"
+            },
             failure: self.sim.failure().map(|f| FailureReadout {
                 time: f.time,
                 reason: f.reason,

@@ -90,7 +90,11 @@ impl Simulation {
         let Some(p) = &self.pilot else { return Ok(JsValue::NULL) };
         let c = &p.course;
         let pts = c.points.iter().step_by(4).chain(c.points.last()).map(|q| [q.x, q.y]).collect();
-        to_js(&Path { points: pts, arena: c.arena.map(|a| a.iter().map(|q| [q.x, q.y]).collect()), goal: [c.end().x, c.end().y] })
+        to_js(&Path {
+            points: pts,
+            arena: c.arena.map(|a| a.iter().map(|q| [q.x, q.y]).collect()),
+            goal: [c.end().x, c.end().y],
+        })
     }
 
     /// The pilot's state, or null without a goal.
@@ -174,7 +178,12 @@ impl Simulation {
         let applied = r
             .applied()
             .into_iter()
-            .map(|a| AppliedOut { index: a.index, trigger: r.schedule.steps[a.index].trigger.describe(), trigger_time: a.trigger_time - r.start, at: a.applied_at - r.start })
+            .map(|a| AppliedOut {
+                index: a.index,
+                trigger: r.schedule.steps[a.index].trigger.describe(),
+                trigger_time: a.trigger_time - r.start,
+                at: a.applied_at - r.start,
+            })
             .collect();
         to_js(&Status { steps: r.schedule.steps.len(), applied, done: r.done() })
     }

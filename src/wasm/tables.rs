@@ -66,13 +66,33 @@ pub fn presets() -> Result<JsValue, JsError> {
 pub fn frame_layout() -> Result<JsValue, JsError> {
     use offsets::*;
     let pairs: Vec<(&str, usize)> = vec![
-        ("t", T), ("x", X), ("y", Y), ("yaw", YAW), ("vx", VX), ("vy", VY), ("omega", OMEGA),
-        ("comHeight", COM_HEIGHT), ("totalLoad", TOTAL_LOAD), ("failed", FAILED),
-        ("stanceCount", STANCE_COUNT), ("pendulum", PENDULUM), ("spine", SPINE),
-        ("supportCount", SUPPORT_COUNT), ("support", SUPPORT), ("limbs", LIMBS),
-        ("phase", PHASE), ("paw", PAW), ("target", TARGET), ("touchdown", TOUCHDOWN),
-        ("load", LOAD), ("force", FORCE), ("phaseTime", PHASE_TIME), ("lateral", LATERAL), ("limbStride", LIMB_STRIDE),
-        ("length", LEN), ("tracePoints", TRACE_POINTS),
+        ("t", T),
+        ("x", X),
+        ("y", Y),
+        ("yaw", YAW),
+        ("vx", VX),
+        ("vy", VY),
+        ("omega", OMEGA),
+        ("comHeight", COM_HEIGHT),
+        ("totalLoad", TOTAL_LOAD),
+        ("failed", FAILED),
+        ("stanceCount", STANCE_COUNT),
+        ("pendulum", PENDULUM),
+        ("spine", SPINE),
+        ("supportCount", SUPPORT_COUNT),
+        ("support", SUPPORT),
+        ("limbs", LIMBS),
+        ("phase", PHASE),
+        ("paw", PAW),
+        ("target", TARGET),
+        ("touchdown", TOUCHDOWN),
+        ("load", LOAD),
+        ("force", FORCE),
+        ("phaseTime", PHASE_TIME),
+        ("lateral", LATERAL),
+        ("limbStride", LIMB_STRIDE),
+        ("length", LEN),
+        ("tracePoints", TRACE_POINTS),
     ];
     to_js(&pairs.into_iter().collect::<BTreeMap<_, _>>())
 }
@@ -102,10 +122,30 @@ pub fn courses() -> Result<JsValue, JsError> {
         radius: Option<f64>,
     }
     to_js(&vec![
-        Row { id: "point", name: "To a point", description: "Click the canvas: the animal walks to that point.", radius: None },
-        Row { id: "corner", name: "Corner in a 40 x 40 cm arena", description: "Along a wall 8 cm from it, then a 90-degree left turn rounded to 6 cm, as in open-field arenas.", radius: None },
-        Row { id: "circle", name: "Circle", description: "One counter-clockwise lap of a circle of the given radius.", radius: Some(DEFAULT_RADIUS) },
-        Row { id: "eight", name: "Figure eight", description: "A left lap, then a right lap, of circles of the given radius.", radius: Some(DEFAULT_RADIUS) },
+        Row {
+            id: "point",
+            name: "To a point",
+            description: "Click the canvas: the animal walks to that point.",
+            radius: None,
+        },
+        Row {
+            id: "corner",
+            name: "Corner in a 40 x 40 cm arena",
+            description: "Along a wall 8 cm from it, then a 90-degree left turn rounded to 6 cm, as in open-field arenas.",
+            radius: None,
+        },
+        Row {
+            id: "circle",
+            name: "Circle",
+            description: "One counter-clockwise lap of a circle of the given radius.",
+            radius: Some(DEFAULT_RADIUS),
+        },
+        Row {
+            id: "eight",
+            name: "Figure eight",
+            description: "A left lap, then a right lap, of circles of the given radius.",
+            radius: Some(DEFAULT_RADIUS),
+        },
     ])
 }
 

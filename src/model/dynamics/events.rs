@@ -2,8 +2,7 @@
 //! failure (docs/MODEL.md, Numerics). When one has crossed, the Illinois method finds the
 //! earliest crossing on the RK4 solution from the step's start.
 
-use super::transitions::LOAD_TOL;
-use super::{Simulation, State, MIN_COM_HEIGHT_FRACTION};
+use super::{Simulation, State, LOAD_TOL, MIN_COM_HEIGHT_FRACTION};
 use crate::model::geometry::Rot;
 
 /// Event functions: each is positive while nothing happens and crosses zero at its event.
@@ -16,7 +15,6 @@ pub(super) const N_EV: usize = 11;
 
 /// Width (s) to which an event time is located.
 pub(super) const EVENT_TIME_TOL: f64 = 1e-10;
-
 
 impl Simulation {
     /// Earliest time in (0, h] at which one of the `hit` event functions reaches zero.

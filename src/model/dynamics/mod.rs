@@ -30,6 +30,10 @@ const MIN_DISPLACEMENT: f64 = 1e-9;
 pub const MIN_COM_HEIGHT_FRACTION: f64 = 0.5;
 /// Largest axial shift (cm) the starting stagger is laid out for.
 pub const START_AXIAL_SHIFT: f64 = 1.0;
+/// Loads within this fraction of mg of zero count as zero: the limb lifts only if its load is
+/// not rising. A limb that lands just as the COM crosses the opposite support edge starts at
+/// G = 0 exactly, and rounding alone must not decide whether it stays down.
+const LOAD_TOL: f64 = 1e-9;
 /// Largest push impulse (g cm/s): 40 cm/s of velocity change for the default 25 g body.
 pub const MAX_PUSH: f64 = 1000.0;
 

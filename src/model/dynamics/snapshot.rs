@@ -89,11 +89,7 @@ impl Simulation {
         let half = 0.5 * b.length;
         let apex = y.pos + rot.apply(self.geom.apex);
         let (front_seg, rear_seg) = (self.geom.limbs[0].segment, self.geom.limbs[2].segment);
-        let spine = [
-            apex + rot.apply(rear_seg.apply(DVec2::new(-half, 0.0))),
-            apex,
-            apex + rot.apply(front_seg.apply(DVec2::new(half, 0.0))),
-        ];
+        let spine = [apex + rot.apply(rear_seg.apply(DVec2::new(-half, 0.0))), apex, apex + rot.apply(front_seg.apply(DVec2::new(half, 0.0)))];
         Snapshot {
             t: self.t,
             pos: y.pos,

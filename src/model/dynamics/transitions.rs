@@ -3,7 +3,7 @@
 //! admissible or no swinging limb can restore it.
 
 use super::events::EV_BALANCE;
-use super::{Failure, FailureReason, Pusher, Simulation, MIN_COM_HEIGHT_FRACTION};
+use super::{Failure, FailureReason, Pusher, Simulation, LOAD_TOL, MIN_COM_HEIGHT_FRACTION};
 use crate::model::geometry::Limb;
 use crate::model::limbs::{longest_swinging, LimbEvent, Phase, Transition};
 use crate::model::support::{LoadMap, SupportLine};
@@ -11,10 +11,6 @@ use glam::DVec2;
 
 /// Most transitions applied at one instant before the configuration counts as inadmissible.
 const MAX_CASCADE: usize = 16;
-/// Loads within this fraction of mg of zero count as zero: the limb lifts only if its load is
-/// not rising. A limb that lands just as the COM crosses the opposite support edge starts at
-/// G = 0 exactly, and rounding alone must not decide whether it stays down.
-pub(super) const LOAD_TOL: f64 = 1e-9;
 
 impl Simulation {
     pub(super) fn fail(&mut self, reason: FailureReason) {
@@ -97,11 +93,8 @@ impl Simulation {
             }
             let (y, rot) = (self.state, self.rot);
             // 1. Extension: |dr_i| >= D_i.
-            let extended: Vec<usize> = self.stance[..self.n_stance]
-                .iter()
-                .copied()
-                .filter(|&i| self.displacement(i, rot, y.pos) >= self.geom.limbs[i].max_displacement)
-                .collect();
+            let extended: Vec<usize> =
+                self.stance[..self.n_stance].iter().copied().filter(|&i| self.displacement(i, rot, y.pos) >= self.geom.limbs[i].max_displacement).collect();
             if !extended.is_empty() {
                 for i in extended {
                     self.lift(i, Transition::LiftoffExtended);
@@ -129,11 +122,7 @@ impl Simulation {
                 let tol = LOAD_TOL * self.weight;
                 let rates = self.load_rates(y.vel, total);
                 let unloaded = |i: usize| loads[i] <= -tol || (loads[i] <= tol && rates[i] <= 0.0);
-                let worst = self.stance[..self.n_stance]
-                    .iter()
-                    .copied()
-                    .filter(|&i| unloaded(i))
-                    .min_by(|&a, &b| loads[a].total_cmp(&loads[b]));
+                let worst = self.stance[..self.n_stance].iter().copied().filter(|&i| unloaded(i)).min_by(|&a, &b| loads[a].total_cmp(&loads[b]));
                 if let Some(i) = worst {
                     self.lift(i, Transition::LiftoffUnloaded);
                     continue;

@@ -2,14 +2,13 @@
 //! future work (lateral force against lateral shift), as SVG (plotters) with the data behind
 //! each as CSV, and an index with captions that say what was run.
 
-use crate::output::{write_atomic, Progress};
+use crate::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
 use crate::model::geometry::Limb;
 use crate::model::limbs::Transition;
 use crate::model::params::{Controls, Params};
 use crate::model::protocol::{self, Protocol};
-use crate::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
+use crate::output::{write_atomic, Progress};
 use plotters::prelude::*;
-use plotters::style::colors::colormaps::ViridisRGB;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
@@ -32,28 +31,15 @@ pub const OPPOSED: (Strategy, Strategy) = (Strategy::LateralForce, Strategy::Lat
 /// best and the page starts.
 pub const OPPOSED_T: [f64; 3] = [0.25, 0.5, 1.0];
 pub const OPPOSED_AXIAL: f64 = 1.0;
-const PAIRS: [(Strategy, Strategy); 3] = [
-    (Strategy::Bending, Strategy::LateralForce),
-    (Strategy::Bending, Strategy::LateralShift),
-    (Strategy::LateralForce, Strategy::LateralShift),
-];
+const PAIRS: [(Strategy, Strategy); 3] =
+    [(Strategy::Bending, Strategy::LateralForce), (Strategy::Bending, Strategy::LateralShift), (Strategy::LateralForce, Strategy::LateralShift)];
+
+mod chart;
+use chart::*;
 
 type Res<T> = Result<T, String>;
-type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 /// Points of a curve: (speed or curvature, value).
 type Curve = Vec<(f64, f64)>;
-
-/// One line of a line chart.
-struct Series {
-    name: String,
-    colour: RGBColor,
-    width: u32,
-    points: Curve,
-}
-
-fn e<E: std::fmt::Debug>(err: E) -> String {
-    format!("{err:?}")
-}
 
 fn single(s: Strategy, n: usize, axial: &[f64]) -> SweepSpec {
     SweepSpec {
@@ -85,209 +71,6 @@ pub fn envelope<'a>(cells: impl Iterator<Item = &'a CellResult>) -> Vec<(f64, f6
     best.iter().enumerate().filter(|(_, k)| k.is_finite()).map(|(b, k)| ((b as f64 + 0.5) * BIN, *k)).collect()
 }
 
-const W: u32 = 1500;
-const LIMB_COLOURS: [RGBColor; 4] = [RGBColor(211, 84, 0), RGBColor(22, 160, 133), RGBColor(142, 68, 173), RGBColor(44, 111, 187)];
-const AXIAL_COLOURS: [RGBColor; 8] = [
-    RGBColor(68, 1, 84),
-    RGBColor(70, 50, 126),
-    RGBColor(54, 92, 141),
-    RGBColor(39, 127, 142),
-    RGBColor(31, 161, 135),
-    RGBColor(74, 193, 109),
-    RGBColor(160, 218, 57),
-    RGBColor(225, 221, 20),
-];
-
-fn viridis(x: f64) -> RGBColor {
-    ViridisRGB::get_color(x.clamp(0.0, 1.0))
-}
-
-/// ColorBrewer's RdBu (11 classes), from -1 (blue: right turns) through white (0) to +1 (red:
-/// left turns); www/js/colormap.js has the same stops, so the page and the SVG agree.
-pub const DIVERGING: [(u8, u8, u8); 11] = [
-    (5, 48, 97),
-    (33, 102, 172),
-    (67, 147, 195),
-    (146, 197, 222),
-    (209, 229, 240),
-    (247, 247, 247),
-    (253, 219, 199),
-    (244, 165, 130),
-    (214, 96, 77),
-    (178, 24, 43),
-    (103, 0, 31),
-];
-
-/// The diverging colour at x in [-1, 1] (clamped), interpolated linearly between the stops.
-fn diverging(x: f64) -> RGBColor {
-    let f = (x.clamp(-1.0, 1.0) + 1.0) / 2.0 * (DIVERGING.len() - 1) as f64;
-    let i = (f.floor() as usize).min(DIVERGING.len() - 2);
-    let w = f - i as f64;
-    let (a, b) = (DIVERGING[i], DIVERGING[i + 1]);
-    let mix = |p: u8, q: u8| (p as f64 + (q as f64 - p as f64) * w).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
-}
-
-/// How a heatmap colours curvature: viridis from 0 to a maximum where every turn is a left
-/// turn (the paper's figures), or diverging around 0 up to a limit on either side where the
-/// net turn can go either way (antagonistic configurations).
-#[derive(Clone, Copy)]
-enum Scale {
-    Sequential(f64),
-    Diverging(f64),
-}
-
-impl Scale {
-    fn range(self) -> (f64, f64) {
-        match self {
-            Scale::Sequential(k) => (0.0, k),
-            Scale::Diverging(k) => (-k, k),
-        }
-    }
-    fn colour(self, k: f64) -> RGBColor {
-        match self {
-            Scale::Sequential(m) => viridis(k / m),
-            Scale::Diverging(m) => diverging(k / m),
-        }
-    }
-    /// The colour at a fraction of the bar, bottom (0) to top (1).
-    fn bar(self, f: f64) -> RGBColor {
-        match self {
-            Scale::Sequential(_) => viridis(f),
-            Scale::Diverging(_) => diverging(2.0 * f - 1.0),
-        }
-    }
-    /// The mark of stable but unsteady cells: white stands out on viridis, not on the
-    /// diverging map's white centre.
-    fn unsteady(self) -> RGBColor {
-        match self {
-            Scale::Sequential(_) => WHITE,
-            Scale::Diverging(_) => BLACK,
-        }
-    }
-    fn desc(self) -> &'static str {
-        match self {
-            Scale::Sequential(_) => "curvature (1/cm)",
-            Scale::Diverging(_) => "curvature (1/cm): + left, - right",
-        }
-    }
-}
-
-/// Draw a figure of `rows` x `cols` panels with a title and a caption.
-type PanelFn<'f> = dyn FnMut(usize, &Area) -> Res<()> + 'f;
-
-fn figure(path: &Path, height: u32, title: &str, caption: &str, (rows, cols): (usize, usize), draw: &mut PanelFn) -> Res<()> {
-    let root = SVGBackend::new(path, (W, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let (top, rest) = root.split_vertically(44);
-    top.draw_text(title, &("sans-serif", 24).into_font().style(FontStyle::Bold).color(&BLACK), (16, 10)).map_err(e)?;
-    let (body, bottom) = rest.split_vertically(height - 44 - 48);
-    for (i, line) in caption.lines().enumerate() {
-        bottom.draw_text(line, &("sans-serif", 15).into_font().color(&RGBColor(60, 60, 60)), (16, 6 + 20 * i as i32)).map_err(e)?;
-    }
-    for (i, area) in body.split_evenly((rows, cols)).iter().enumerate() {
-        draw(i, area)?;
-    }
-    root.present().map_err(e)
-}
-
-fn panel_letter(i: usize) -> char {
-    (b'A' + i as u8) as char
-}
-
-/// A heatmap's y axis: its description, its largest value, and where a cell sits on it.
-struct YAxis<'a> {
-    desc: &'a str,
-    max: f64,
-    of: &'a dyn Fn(&CellResult) -> f64,
-}
-
-/// A heatmap of curvature over (speed, y) with unstable cells hatched grey, and a colour bar on
-/// the right; `lines` are drawn over the cells in black, as (speed, y) points.
-fn heatmap(area: &Area, title: &str, cells: &[CellResult], axis: YAxis, scale: Scale, lines: &[Curve]) -> Res<()> {
-    let YAxis { desc: y_desc, max: y_max, of: y } = axis;
-    let (w, _) = area.dim_in_pixel();
-    let (plot, bar) = area.split_horizontally(w - 90);
-    let xs: Vec<f64> = dedup(cells.iter().map(|c| c.cell.controls.propulsion));
-    let ys: Vec<f64> = dedup(cells.iter().map(y));
-    let dx = step(&xs) * SPEED_PER_DYN;
-    let dy = step(&ys);
-    let x_max = PROPULSION.1 * SPEED_PER_DYN + dx / 2.0;
-    let mut chart = ChartBuilder::on(&plot)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(58)
-        .build_cartesian_2d(0.0..x_max, -dy / 2.0..y_max + dy / 2.0)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("speed (cm/s), 0.0297 x propulsion")
-        .y_desc(y_desc)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 16))
-        .draw()
-        .map_err(e)?;
-    let grey = RGBColor(215, 215, 215);
-    chart
-        .draw_series(cells.iter().map(|c| {
-            let (cx, cy) = (c.cell.controls.propulsion * SPEED_PER_DYN, y(c));
-            let corners = [(cx - dx / 2.0, cy - dy / 2.0), (cx + dx / 2.0, cy + dy / 2.0)];
-            let colour = match (c.stable, c.curvature) {
-                (true, Some(k)) => scale.colour(k),
-                _ => grey,
-            };
-            Rectangle::new(corners, colour.filled())
-        }))
-        .map_err(e)?;
-    // Stable but irregular cells (not steady) get a dot: they count in no envelope.
-    chart
-        .draw_series(cells.iter().filter(|c| c.stable && c.steady_curvature().is_none()).map(|c| {
-            Circle::new((c.cell.controls.propulsion * SPEED_PER_DYN, y(c)), 2, scale.unsteady().filled())
-        }))
-        .map_err(e)?;
-    // Hatch the unstable cells so they stay distinct in grey-scale and on a projector.
-    chart
-        .draw_series(cells.iter().filter(|c| !c.stable).map(|c| {
-            let (cx, cy) = (c.cell.controls.propulsion * SPEED_PER_DYN, y(c));
-            PathElement::new(vec![(cx - dx / 2.0, cy - dy / 2.0), (cx + dx / 2.0, cy + dy / 2.0)], RGBColor(150, 150, 150).stroke_width(1))
-        }))
-        .map_err(e)?;
-    for line in lines {
-        chart.draw_series(LineSeries::new(line.iter().copied(), BLACK.stroke_width(2))).map_err(e)?;
-        chart.draw_series(line.iter().map(|p| Circle::new(*p, 3, BLACK.filled()))).map_err(e)?;
-    }
-    colour_bar(&bar, scale)
-}
-
-fn colour_bar(area: &Area, scale: Scale) -> Res<()> {
-    let (lo, hi) = scale.range();
-    let mut chart = ChartBuilder::on(area)
-        .margin_top(40)
-        .margin_bottom(56)
-        .margin_right(8)
-        .y_label_area_size(0)
-        .right_y_label_area_size(52)
-        .build_cartesian_2d(0.0..1.0, lo..hi)
-        .map_err(e)?
-        .set_secondary_coord(0.0..1.0, lo..hi);
-    let n = 64;
-    chart
-        .draw_series((0..n).map(|i| {
-            let (a, b) = (lo + (hi - lo) * i as f64 / n as f64, lo + (hi - lo) * (i + 1) as f64 / n as f64);
-            Rectangle::new([(0.0, a), (1.0, b)], scale.bar((i as f64 + 0.5) / n as f64).filled())
-        }))
-        .map_err(e)?;
-    chart
-        .configure_secondary_axes()
-        .y_desc(scale.desc())
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 14))
-        .draw()
-        .map_err(e)
-}
-
 fn dedup(values: impl Iterator<Item = f64>) -> Vec<f64> {
     let mut v: Vec<f64> = values.collect();
     v.sort_by(f64::total_cmp);
@@ -296,61 +79,20 @@ fn dedup(values: impl Iterator<Item = f64>) -> Vec<f64> {
 }
 
 fn step(v: &[f64]) -> f64 {
-    if v.len() > 1 { v[1] - v[0] } else { 1.0 }
-}
-
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
-
-/// A panel with a title, axes with their descriptions and a light grid.
-fn panel<'a, 'b>(area: &'a Area<'b>, title: &str, x: std::ops::Range<f64>, y: std::ops::Range<f64>, x_desc: &str, y_desc: &str) -> Res<Chart<'a, 'b>> {
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(58)
-        .build_cartesian_2d(x, y)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 16))
-        .light_line_style(RGBColor(238, 238, 238))
-        .draw()
-        .map_err(e)?;
-    Ok(chart)
-}
-
-fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> Res<()> {
-    chart
-        .configure_series_labels()
-        .position(position)
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(180, 180, 180))
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(e)
-}
-
-/// Lines of (x, y) points over speed with a legend entry each, on one chart.
-fn lines(area: &Area, title: &str, x_desc: &str, y_desc: &str, y_max: f64, series: &[Series]) -> Res<()> {
-    let mut chart = panel(area, title, 0.0..42.0, 0.0..y_max, x_desc, y_desc)?;
-    for line in series {
-        let style = line.colour.stroke_width(line.width);
-        chart
-            .draw_series(LineSeries::new(line.points.iter().copied(), style))
-            .map_err(e)?
-            .label(line.name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
-        chart.draw_series(line.points.iter().map(|p| Circle::new(*p, 3, line.colour.filled()))).map_err(e)?;
+    if v.len() > 1 {
+        v[1] - v[0]
+    } else {
+        1.0
     }
-    legend(&mut chart, SeriesLabelPosition::UpperRight)
 }
 
 fn k_max(sets: &[&[CellResult]]) -> f64 {
     let m = sets.iter().flat_map(|s| s.iter()).filter(|c| c.stable).filter_map(|c| c.curvature).fold(0.0, f64::max);
-    if m > 0.0 { (m * 20.0).ceil() / 20.0 } else { 0.05 }
+    if m > 0.0 {
+        (m * 20.0).ceil() / 20.0
+    } else {
+        0.05
+    }
 }
 
 /// Where the net turn changes sign along s at one t, for each propulsion: s interpolated
@@ -416,13 +158,21 @@ fn sign_change_summary(changes: &[(f64, f64)], propulsion: &[f64]) -> String {
             _ => None,
         })
         .collect();
-    if parts.is_empty() { "no single sign change at these speeds".into() } else { parts.join(", ") }
+    if parts.is_empty() {
+        "no single sign change at these speeds".into()
+    } else {
+        parts.join(", ")
+    }
 }
 
 /// The diverging scale's limit: the largest |curvature| of a stable cell, rounded up to 0.05.
 fn k_limit(cells: &[CellResult]) -> f64 {
     let m = cells.iter().filter(|c| c.stable).filter_map(|c| c.curvature).fold(0.0, |m: f64, k| m.max(k.abs()));
-    if m > 0.0 { (m * 20.0).ceil() / 20.0 } else { 0.05 }
+    if m > 0.0 {
+        (m * 20.0).ceil() / 20.0
+    } else {
+        0.05
+    }
 }
 
 fn envelope_csv(rows: &[(String, String, Curve)], header: &str) -> String {
@@ -471,7 +221,12 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
             let axis = YAxis { desc: &format!("{} ({})", s.name(), s.unit()), max: s.max(), of: &|c| c.cell.intensity };
             heatmap(area, &t, &sets[i], axis, Scale::Sequential(km), &[])
         })?;
-        let _ = writeln!(index, "## Fig. {fig}\n\n![Fig. {fig}](fig{fig}.svg)\n\n{}\n\nData: {}.\n", caption.replace('\n', " "), Strategy::ALL.map(|s| format!("fig{fig}_{}.csv", s.name())).join(", "));
+        let _ = writeln!(
+            index,
+            "## Fig. {fig}\n\n![Fig. {fig}](fig{fig}.svg)\n\n{}\n\nData: {}.\n",
+            caption.replace('\n', " "),
+            Strategy::ALL.map(|s| format!("fig{fig}_{}.csv", s.name())).join(", ")
+        );
         timings.push((format!("Fig. {fig}"), tf.elapsed().as_secs_f64()));
         maps.push(sets);
     }
@@ -551,7 +306,14 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     raw9.push_str(sweep::CSV_HEADER);
     raw9.push('\n');
     for (p, q) in PAIRS {
-        let spec = SweepSpec { kind: Kind::Pair(p, q), propulsion: linspace(PROPULSION.0, PROPULSION.1, half), intensity: t_values.clone(), s: weights.clone(), axial_shift: pair_axial.to_vec(), base: Params::default() };
+        let spec = SweepSpec {
+            kind: Kind::Pair(p, q),
+            propulsion: linspace(PROPULSION.0, PROPULSION.1, half),
+            intensity: t_values.clone(),
+            s: weights.clone(),
+            axial_shift: pair_axial.to_vec(),
+            base: Params::default(),
+        };
         let r = run(&spec, &format!("Fig. 9 {}", spec.kind.label()))?;
         for c in &r {
             let _ = writeln!(raw9, "{},{}", spec.kind.label(), sweep::csv_row(c));
@@ -702,7 +464,11 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
             // Ticks fall every 0.5: name the row at each row's middle (0.5, 1.5, ...).
             .y_label_formatter(&|y: &f64| {
                 let half = (*y * 2.0).round() as i64;
-                if half % 2 == 1 { ["FL", "FR", "HL", "HR"].get((half / 2) as usize).map_or(String::new(), |s| s.to_string()) } else { String::new() }
+                if half % 2 == 1 {
+                    ["FL", "FR", "HL", "HR"].get((half / 2) as usize).map_or(String::new(), |s| s.to_string())
+                } else {
+                    String::new()
+                }
             })
             .label_style(("sans-serif", 14))
             .draw()
@@ -712,9 +478,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
             let y0 = 3.0 - row as f64;
             let colour = LIMB_COLOURS[limb.index()];
             chart.draw_series([Rectangle::new([(*t0, y0 + 0.15), (*t1, y0 + 0.85)], colour.filled())]).map_err(e)?;
-            chart
-                .draw_series(bars[limb.index()].iter().map(|&(a, b)| Rectangle::new([(a, y0 + 0.15), (b, y0 + 0.85)], BLACK.filled())))
-                .map_err(e)?;
+            chart.draw_series(bars[limb.index()].iter().map(|&(a, b)| Rectangle::new([(a, y0 + 0.15), (b, y0 + 0.85)], BLACK.filled()))).map_err(e)?;
         }
         Ok(())
     })?;
@@ -759,13 +523,24 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         stable.join(" / "),
         grid * spec.s.len()
     );
-    figure(&svg("antagonistic.svg"), 560, "Antagonistic configurations (not in the paper): lateral force against lateral shift", &cap_opposed, (1, 3), &mut |i, area| {
-        let t = OPPOSED_T[i];
-        let title = format!("{}  t = {t}: s = 1 is {} dyn left, s = 0 is {} cm right", panel_letter(i), t * p.max(), t * q.max());
-        // Every cell of an opposed sweep has its s: a NaN would only mark a bug, off the chart.
-        let axis = YAxis { desc: "s (1: lateral force only, 0: lateral shift only)", max: 1.0, of: &|c| c.cell.s.unwrap_or(f64::NAN) };
-        heatmap(area, &title, &by_t[i], axis, scale, &zero_lines[i])
-    })?;
+    figure(
+        &svg("antagonistic.svg"),
+        560,
+        "Antagonistic configurations (not in the paper): lateral force against lateral shift",
+        &cap_opposed,
+        (1, 3),
+        &mut |i, area| {
+            let t = OPPOSED_T[i];
+            let title = format!("{}  t = {t}: s = 1 is {} dyn left, s = 0 is {} cm right", panel_letter(i), t * p.max(), t * q.max());
+            // Every cell of an opposed sweep has its s: a NaN would only mark a bug, off the chart.
+            let axis = YAxis {
+                desc: "s (1: lateral force only, 0: lateral shift only)",
+                max: 1.0,
+                of: &|c| c.cell.s.unwrap_or(f64::NAN),
+            };
+            heatmap(area, &title, &by_t[i], axis, scale, &zero_lines[i])
+        },
+    )?;
     let _ = writeln!(
         index,
         "## Antagonistic configurations\n\n![Antagonistic configurations](antagonistic.svg)\n\n{}\n\nWhere the net turn changes sign (straight-walking speed of the column): {}.\n\nData: antagonistic.csv (every cell; intensity is t), antagonistic_sign_change.csv (the black lines).\n",
@@ -775,9 +550,18 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     timings.push(("antagonistic".to_string(), tf.elapsed().as_secs_f64()));
 
     let total = t0.elapsed().as_secs_f64();
-    let _ = writeln!(index, "## Run\n\n{grid} x {grid} heatmaps; {} threads; {total:.1} s in all ({}).", rayon::current_num_threads(), timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", "));
+    let _ = writeln!(
+        index,
+        "## Run\n\n{grid} x {grid} heatmaps; {} threads; {total:.1} s in all ({}).",
+        rayon::current_num_threads(),
+        timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", ")
+    );
     write("README.md", &index)?;
-    Ok(format!("quadturn figures: wrote {} in {total:.1} s ({})", out.display(), timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", ")))
+    Ok(format!(
+        "quadturn figures: wrote {} in {total:.1} s ({})",
+        out.display(),
+        timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", ")
+    ))
 }
 
 #[cfg(test)]
@@ -825,15 +609,5 @@ mod tests {
         // The 200 and 300 dyn columns have no crossing: the line ends at 100 dyn.
         let lines = sign_change_lines(&[(100.0, 0.4375), (400.0, 0.5), (500.0, 0.55)], &[100.0, 200.0, 300.0, 400.0, 500.0]);
         assert_eq!(lines, vec![vec![(100.0 * SPEED_PER_DYN, 0.4375)], vec![(400.0 * SPEED_PER_DYN, 0.5), (500.0 * SPEED_PER_DYN, 0.55)]]);
-    }
-
-    #[test]
-    fn the_diverging_scale_is_white_at_zero_and_mirrors_its_ends() {
-        let s = Scale::Diverging(0.2);
-        assert_eq!(s.colour(0.0), RGBColor(247, 247, 247));
-        assert_eq!((s.colour(0.2), s.colour(-0.2)), (RGBColor(103, 0, 31), RGBColor(5, 48, 97)));
-        assert_eq!(s.colour(1.0), s.colour(0.2), "beyond the limit the end colour");
-        assert_eq!(s.bar(0.5), s.colour(0.0));
-        assert_eq!(s.range(), (-0.2, 0.2));
     }
 }
