@@ -100,7 +100,10 @@ case "${1:-build}" in
         say "all tests passed"
         ;;
     bench)
+        # Native first: it writes its median for the wasm run's ratio (benches/wasm_speed.mjs).
         cargo bench --bench speed
+        build_web
+        node benches/wasm_speed.mjs dist target/bench/native_standard_run.json
         ;;
     *)
         echo "usage: ./build.sh [build|serve|test|bench]" >&2

@@ -33,6 +33,14 @@ fn main() {
     for dt in [p.numerics.dt, p.numerics.dt / 2.0, p.numerics.dt / 4.0] {
         let q = Params { numerics: quadturn::model::params::Numerics { dt }, ..p };
         let (t, o) = time_runs(&q, &protocol, reps);
+        if dt == p.numerics.dt {
+            // For benches/wasm_speed.mjs, which prints the wasm/native ratio of the same run.
+            let dir = std::path::Path::new(&std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into())).join("bench");
+            let json = format!("{{\"median_s\": {t}, \"curvature\": {}}}\n", o.curvature.unwrap_or(f64::NAN));
+            if let Err(e) = std::fs::create_dir_all(&dir).and_then(|_| std::fs::write(dir.join("native_standard_run.json"), json)) {
+                eprintln!("cannot write the native median to {}: {e}", dir.display());
+            }
+        }
         let s = o.stats;
         println!(
             "{:>10} {:>12.3} {:>14.0} {:>8} {:>8} {:>13} {:>12.6}",

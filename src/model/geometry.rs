@@ -35,6 +35,13 @@ impl Limb {
     }
 }
 
+/// The unit vector at `angle` (rad) from the x axis, from libm's sincos: the same bits on every
+/// target (glam's `DVec2::from_angle` would use the platform's sin and cos).
+#[inline]
+pub fn unit(angle: f64) -> DVec2 {
+    Rot::new(angle).0
+}
+
 /// A planar rotation stored as (cos, sin).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rot(pub DVec2);
@@ -43,6 +50,7 @@ impl Rot {
     pub const IDENTITY: Rot = Rot(DVec2::new(1.0, 0.0));
 
     /// libm keeps the result identical on every target (native and wasm).
+    #[inline]
     pub fn new(angle: f64) -> Rot {
         let (s, c) = libm::sincos(angle);
         Rot(DVec2::new(c, s))

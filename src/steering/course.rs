@@ -2,6 +2,7 @@
 //! its signed curvature), laid out from the animal's pose, and the tracking of how far along it
 //! the animal is and how far off it.
 
+use crate::model::geometry::unit;
 use crate::model::params::ParamError;
 use glam::DVec2;
 use serde::Serialize;
@@ -123,7 +124,7 @@ impl Course {
     /// Lay the course out from a pose: position (cm) and heading (rad).
     pub fn new(spec: CourseSpec, pos: DVec2, heading: f64) -> Result<Course, ParamError> {
         spec.validate()?;
-        let frame = |p: DVec2| pos + DVec2::from_angle(heading).rotate(p);
+        let frame = |p: DVec2| pos + unit(heading).rotate(p);
         let (pieces, arena) = match spec {
             CourseSpec::Point { x, y } => {
                 let d = frame(DVec2::new(x, y)) - pos;
@@ -162,11 +163,11 @@ impl Course {
                 let s = j as f64 * ds;
                 // Exact arc (or line) from the piece's start, so long arcs do not drift.
                 let (q, a) = if k == 0.0 {
-                    (start.0 + DVec2::from_angle(start.1) * s, start.1)
+                    (start.0 + unit(start.1) * s, start.1)
                 } else {
                     let a = start.1 + k * s;
-                    let c = start.0 + DVec2::from_angle(start.1 + FRAC_PI_2) / k;
-                    (c + DVec2::from_angle(a - FRAC_PI_2) / k, a)
+                    let c = start.0 + unit(start.1 + FRAC_PI_2) / k;
+                    (c + unit(a - FRAC_PI_2) / k, a)
                 };
                 p = q;
                 psi = a;
@@ -295,8 +296,8 @@ mod tests {
     #[test]
     fn circle_closes_and_has_the_right_radius_and_length() {
         let c = Course::new(CourseSpec::Circle { radius: 10.0 }, DVec2::new(1.0, 2.0), 0.3).unwrap();
-        let entry = DVec2::new(1.0, 2.0) + DVec2::from_angle(0.3) * LEAD_IN;
-        let centre = entry + DVec2::from_angle(0.3 + FRAC_PI_2) * 10.0;
+        let entry = DVec2::new(1.0, 2.0) + unit(0.3) * LEAD_IN;
+        let centre = entry + unit(0.3 + FRAC_PI_2) * 10.0;
         for (p, k) in c.points.iter().zip(&c.curvature) {
             if *k != 0.0 {
                 assert!((p.distance(centre) - 10.0).abs() < 1e-9);

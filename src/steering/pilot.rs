@@ -11,6 +11,7 @@
 //! ahead exceeds what it can deliver at the cruise speed, and speeds up again after.
 
 use crate::model::dynamics::Simulation;
+use crate::model::geometry::unit;
 use crate::model::interactive::Steering;
 use crate::model::limbs::{LimbEvent, Transition};
 use crate::model::params::{Controls, ParamError};
@@ -192,7 +193,7 @@ impl Pilot {
 fn along_arc(pos: glam::DVec2, heading: f64, k: f64, length: f64) -> (glam::DVec2, f64) {
     let turn = k * length;
     let chord = if turn.abs() < 1e-9 { length } else { 2.0 * (0.5 * turn).sin() / k };
-    (pos + glam::DVec2::from_angle(heading + 0.5 * turn) * chord, heading + turn)
+    (pos + unit(heading + 0.5 * turn) * chord, heading + turn)
 }
 
 fn wrap(a: f64) -> f64 {

@@ -1,6 +1,7 @@
 //! `quadturn steer-report`: every policy on every course, as a table (CSV and Markdown) and one
 //! SVG per course with the course and each policy's COM path (docs/STEERING.md).
 
+use crate::model::geometry::unit;
 use crate::model::params::Params;
 use crate::model::strategy::Strategy;
 use crate::output::write_atomic;
@@ -109,7 +110,7 @@ fn plot(path: &Path, course: &str, cruise: f64, runs: &[&(SteerReport, Vec<Traje
     // frame, so that all of them overlay one course drawn from the origin heading +x.
     let frames: Vec<(glam::DVec2, f64)> = runs.iter().map(|(r, _)| (glam::DVec2::new(r.start_pose[0], r.start_pose[1]), r.start_pose[2])).collect();
     let reference = Course::new(spec, glam::DVec2::ZERO, 0.0).map_err(|x| x.to_string())?;
-    let local = |p: glam::DVec2, (o, yaw): (glam::DVec2, f64)| glam::DVec2::from_angle(-yaw).rotate(p - o);
+    let local = |p: glam::DVec2, (o, yaw): (glam::DVec2, f64)| unit(-yaw).rotate(p - o);
     let mut lo = glam::DVec2::splat(f64::INFINITY);
     let mut hi = glam::DVec2::splat(f64::NEG_INFINITY);
     for p in reference.points.iter().chain(reference.arena.iter().flatten()) {

@@ -4,6 +4,7 @@
 use super::convert::{get_field, js_err, js_text, number_field, to_js};
 use super::simulation::Simulation;
 use crate::model::dynamics;
+use crate::model::geometry::unit;
 use crate::model::interactive::SLEW_TIME;
 use crate::model::params::ParamError;
 use crate::steering::configuration::CONFIGURATIONS;
@@ -33,7 +34,7 @@ fn goal_from_js(goal: &JsValue, sim: &dynamics::Simulation, default_cruise: f64)
             }
             // Point goals are laid out relative to the animal: x ahead, y to the left.
             let s = sim.state();
-            let rel = DVec2::from_angle(-s.yaw).rotate(world - s.pos);
+            let rel = unit(-s.yaw).rotate(world - s.pos);
             CourseSpec::Point { x: rel.x, y: rel.y }
         }
         "corner" => CourseSpec::Corner,

@@ -80,6 +80,9 @@ pub struct Simulation {
     line: Option<SupportLine>,
     /// What the force law needs of each stance limb, in `stance` order.
     pushers: [Pusher; 4],
+    /// Net force and torque at the current state, when the last step's balance check computed
+    /// them; cleared by anything that changes the state or the support.
+    net_at_state: Option<(DVec2, f64)>,
     /// Loads of Eqs. 3-4 as an affine map of the COM position, with three or four limbs
     /// down; None otherwise or if the paws are collinear.
     load_map: Option<LoadMap>,
@@ -159,6 +162,7 @@ impl Simulation {
             n_stance: 4,
             line: None,
             pushers: [Pusher::default(); 4],
+            net_at_state: None,
             load_map: None,
             failure: None,
             events: Vec::new(),
@@ -231,6 +235,7 @@ impl Simulation {
         }
         if self.failure.is_none() {
             self.state.vel += impulse * self.inv_mass;
+            self.net_at_state = None;
             self.cascade();
         }
         Ok(())
@@ -283,7 +288,12 @@ impl Simulation {
                 return;
             }
             let (y0, rot0) = (self.state, self.rot);
-            let f0 = self.deriv_at(rot0, &y0);
+            // The force at the step's start was already computed if the last step's balance
+            // check needed it, with the same state, rotation and support.
+            let f0 = match self.net_at_state.take() {
+                Some(net) => self.deriv_from(&y0, net),
+                None => self.deriv_at(rot0, &y0),
+            };
             let y1 = self.rk4(&y0, rot0, &f0, remaining);
             self.stats.steps += 1;
             if !y1.is_finite() {
@@ -291,7 +301,7 @@ impl Simulation {
                 return;
             }
             let rot1 = Rot::new(y1.yaw);
-            let g1 = self.event_values(&y1, rot1, None);
+            let (g1, net1) = self.event_values(&y1, rot1, None);
             let mut hit = [false; N_EV];
             let mut any = false;
             for k in 0..N_EV {
@@ -302,12 +312,13 @@ impl Simulation {
                 self.state = y1;
                 self.rot = rot1;
                 self.t += remaining;
+                self.net_at_state = net1;
                 return;
             }
-            let (tau, trials) = self.locate(&y0, rot0, &f0, remaining, &hit);
+            let (tau, y_tau, trials) = self.locate(&y0, rot0, &f0, remaining, &y1, &hit);
             self.stats.events_located += 1;
             self.stats.locate_steps += trials;
-            self.state = self.rk4(&y0, rot0, &f0, tau);
+            self.state = y_tau;
             self.rot = Rot::new(self.state.yaw);
             // The last part of the interval is the rest; snap tiny remainders to the grid.
             if remaining - tau <= 1e-12 {
@@ -358,17 +369,26 @@ impl Simulation {
     #[inline]
     fn net_force(&self, rot: Rot, y: &State) -> (DVec2, f64) {
         let b = &self.params.body;
-        // Summed as (forelimbs) + (hindlimbs), like `pair_sum`, so mirror images stay exact.
-        let sum = |pushers: &[Pusher]| {
+        // Every slot's force first, in one loop the compiler can vectorise (the slots past
+        // `n_stance` hold stale or default pushers and are discarded), then the stance slots
+        // summed in order as (forelimbs) + (hindlimbs), like `pair_sum`, so mirror images stay
+        // exact.
+        let mut f = [DVec2::ZERO; 4];
+        let mut m = [0.0; 4];
+        for k in 0..4 {
+            let (fk, rel) = self.limb_force(&self.pushers[k], rot, y.pos);
+            f[k] = fk;
+            m[k] = rel.perp_dot(fk); // M_i = (r_i - r_c) x F_i (Eq. 2)
+        }
+        let sum = |slots: std::ops::Range<usize>| {
             let (mut f_sum, mut m_sum) = (DVec2::ZERO, 0.0);
-            for p in pushers {
-                let (f, rel) = self.limb_force(p, rot, y.pos);
-                f_sum += f;
-                m_sum += rel.perp_dot(f); // M_i = (r_i - r_c) x F_i (Eq. 2)
+            for k in slots {
+                f_sum += f[k];
+                m_sum += m[k];
             }
             (f_sum, m_sum)
         };
-        let (fore, hind) = (sum(&self.pushers[..self.n_fore]), sum(&self.pushers[self.n_fore..self.n_stance]));
+        let (fore, hind) = (sum(0..self.n_fore), sum(self.n_fore..self.n_stance));
         let mut force = fore.0 + hind.0;
         let mut torque = fore.1 + hind.1;
         force -= y.vel * b.friction; // viscous friction (Eq. 1)
@@ -383,7 +403,12 @@ impl Simulation {
     /// Time derivative of the state: Eqs. 1 and 2.
     #[inline]
     fn deriv_at(&self, rot: Rot, y: &State) -> State {
-        let (force, torque) = self.net_force(rot, y);
+        self.deriv_from(y, self.net_force(rot, y))
+    }
+
+    /// Eqs. 1 and 2 from the net force and torque at `y`.
+    #[inline]
+    fn deriv_from(&self, y: &State, (force, torque): (DVec2, f64)) -> State {
         State {
             pos: y.vel,
             yaw: y.omega,

@@ -41,6 +41,7 @@ impl Simulation {
     }
 
     pub(super) fn rebuild_pushers(&mut self) {
+        self.net_at_state = None;
         for k in 0..self.n_stance {
             let i = self.stance[k];
             let g = &self.geom.limbs[i];
@@ -131,7 +132,7 @@ impl Simulation {
             // 3. Loss of balance: fewer than two limbs down, or dG_tot/dt <= 0 with two.
             let balance_lost = match self.n_stance {
                 0 | 1 => true,
-                2 => self.event_values(&y, rot, None)[EV_BALANCE] <= 0.0,
+                2 => self.event_values(&y, rot, None).0[EV_BALANCE] <= 0.0,
                 _ => false,
             };
             if !balance_lost {

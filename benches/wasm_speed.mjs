@@ -1,0 +1,38 @@
+// `./build.sh bench` runs this after `cargo bench --bench speed`: the standard 10-s turning run
+// (propulsion 330 dyn, lateral force 100 dyn, axial shift 1 cm) through the browser's wasm build
+// (dist/pkg) under Node, as the page runs it (`runProtocol`), and its ratio to the native median
+// that the native benchmark wrote to target/bench/native_standard_run.json in the same
+// `./build.sh bench`. Medians of repeated runs in one process.
+//
+//   node benches/wasm_speed.mjs [DIST] [NATIVE_JSON]
+
+import { readFileSync, existsSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { performance } from 'node:perf_hooks';
+
+const dist = resolve(process.argv[2] ?? 'dist');
+const nativeFile = resolve(process.argv[3] ?? 'target/bench/native_standard_run.json');
+const pkg = await import(resolve(dist, 'pkg/quadturn.js'));
+await pkg.default({ module_or_path: readFileSync(resolve(dist, 'pkg/quadturn_bg.wasm')) });
+
+const params = { propulsion: 330, 'lateral-force': 100, 'axial-shift': 1 };
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+let outcome = pkg.runProtocol(params, 10); // warm the JIT
+const times = [];
+for (let i = 0; i < 41; i++) {
+  const t0 = performance.now();
+  outcome = pkg.runProtocol(params, 10);
+  times.push((performance.now() - t0) / 1e3);
+}
+const wasm = median(times);
+const size = readFileSync(resolve(dist, 'pkg/quadturn_bg.wasm')).length;
+console.log(`wasm (Node ${process.versions.node}): standard run median ${(wasm * 1e3).toFixed(3)} ms `
+  + `(${(10 / wasm).toFixed(0)}x real time), curvature ${outcome.curvature.toFixed(6)}, wasm file ${(size / 1024).toFixed(0)} KB`);
+if (existsSync(nativeFile)) {
+  const native = JSON.parse(readFileSync(nativeFile, 'utf8'));
+  const same = native.curvature === outcome.curvature ? 'the same curvature bit for bit' : `curvature differs: native ${native.curvature}`;
+  console.log(`native: standard run median ${(native.median_s * 1e3).toFixed(3)} ms; wasm / native = ${(wasm / native.median_s).toFixed(2)} (${same})`);
+} else {
+  console.log(`no native median at ${nativeFile}: run cargo bench --bench speed first`);
+}
