@@ -3,7 +3,7 @@
 #   ./build.sh          build the CLI (target/release/quadturn) and the web page (dist/)
 #   ./build.sh serve    build, then serve dist/ on 127.0.0.1 (PORT, default 8000)
 #   ./build.sh test     the whole test suite: native, wasm (Node), and the page in headless Chromium
-#   ./build.sh bench    the benchmarks
+#   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), sweeps, CLI
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -104,6 +104,9 @@ case "${1:-build}" in
         cargo bench --bench speed
         build_web
         node benches/wasm_speed.mjs dist target/bench/native_standard_run.json
+        cargo bench --bench sweep
+        cargo build --release --bins
+        node benches/cli_speed.mjs target/release/quadturn
         ;;
     *)
         echo "usage: ./build.sh [build|serve|test|bench]" >&2

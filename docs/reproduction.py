@@ -8,7 +8,8 @@ import sys
 from collections import defaultdict
 
 d = sys.argv[1] if len(sys.argv) > 1 else "docs/figures"
-rows = lambda f: list(csv.DictReader(open(f"{d}/{f}")))
+# A sweep file's identity line ("# quadturn-sweep ...") is not a row.
+rows = lambda f: list(csv.DictReader(line for line in open(f"{d}/{f}") if not line.startswith("#")))
 num = lambda x: float(x) if x not in ("", None) else None
 
 

@@ -29,7 +29,8 @@ fn sweep(out: &Path, extra: &[&str]) -> String {
 fn a_sweep_is_deterministic_and_its_shards_merge_back_exactly() {
     let whole = sweep(&tmp("whole.csv"), &[]);
     assert_eq!(whole, sweep(&tmp("again.csv"), &[]));
-    let lines: Vec<&str> = whole.lines().collect();
+    let lines: Vec<&str> = whole.lines().skip(1).collect();
+    assert!(whole.starts_with("# quadturn-sweep version=") && whole.lines().next().unwrap().ends_with(" shard=1/1 cells=24 rows=24"), "{whole}");
     assert_eq!(lines.len(), 1 + 2 * 3 * 4);
     for col in [
         "propulsion",
@@ -79,16 +80,17 @@ fn json_output_and_pair_sweeps() {
     ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let cells = v.as_array().unwrap();
+    assert_eq!((v["sweep"]["shard"].as_str(), v["sweep"]["cells"].as_u64(), v["sweep"]["rows"].as_u64()), (Some("1/1"), Some(6), Some(6)));
+    let cells = v["cells"].as_array().unwrap();
     assert_eq!(cells.len(), 6);
     // s = 0.5, t = 0.2: 0.2 rad of bending and 50 dyn of lateral force.
     let c = &cells[3]["cell"];
     assert_eq!((c["s"].as_f64(), c["controls"]["bending"].as_f64(), c["controls"]["lateral_force"].as_f64()), (Some(0.5), Some(0.2), Some(50.0)));
 }
 
-/// A CSV file as rows of (column name -> text).
+/// A CSV file as rows of (column name -> text); a sweep file's identity line is skipped.
 fn csv_rows(text: &str) -> Vec<std::collections::HashMap<String, String>> {
-    let mut lines = text.lines();
+    let mut lines = text.lines().skip_while(|l| l.starts_with('#'));
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     lines.map(|l| header.iter().map(|h| h.to_string()).zip(l.split(',').map(String::from)).collect()).collect()
 }
@@ -253,4 +255,135 @@ fn figures_writes_every_figure_with_its_data() {
     }
     let index = std::fs::read_to_string(dir.join("README.md")).unwrap();
     assert!(index.contains("![Antagonistic configurations](antagonistic.svg)") && index.contains("antagonistic_sign_change.csv"), "{index}");
+}
+
+/// The small lateral-force sweep of these tests, whole or as shard K/N, written to `name`.
+fn small(name: &str, shard: Option<&str>) -> (PathBuf, String) {
+    let p = tmp(name);
+    let text = match shard {
+        Some(s) => sweep(&p, &["--shard", s]),
+        None => sweep(&p, &[]),
+    };
+    (p, text)
+}
+
+fn merge_of(out: &Path, inputs: &[&Path]) -> (i32, String) {
+    let mut args = vec!["merge".to_string(), "--out".into(), out.to_str().unwrap().into()];
+    args.extend(inputs.iter().map(|p| p.to_str().unwrap().to_string()));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let (code, _, err) = quadturn(&args);
+    (code, err)
+}
+
+#[test]
+fn json_shards_merge_back_byte_for_byte_in_cell_order() {
+    let (_, whole) = small("whole.json", None);
+    let shards: Vec<PathBuf> = (1..=3).map(|k| small(&format!("j{k}.json"), Some(&format!("{k}/3"))).0).collect();
+    // Given in reverse order: the merge must sort the cells, not concatenate the files.
+    let out = tmp("jmerged.json");
+    let (code, err) = merge_of(&out, &[&shards[2], &shards[0], &shards[1]]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), whole);
+    let v: serde_json::Value = serde_json::from_str(&whole).unwrap();
+    let order: Vec<u64> = v["cells"].as_array().unwrap().iter().map(|c| c["cell"]["index"].as_u64().unwrap()).collect();
+    assert_eq!(order, (0..24).collect::<Vec<u64>>());
+}
+
+#[test]
+fn merge_refuses_every_broken_set_of_shards_with_exit_2_naming_the_file() {
+    let shard = |k: usize| small(&format!("m{k}.csv"), Some(&format!("{k}/3"))).0;
+    let (s1, s2, s3) = (shard(1), shard(2), shard(3));
+    let out = tmp("refused.csv");
+    let refused = |inputs: &[&Path], wanted: &str| {
+        let _ = std::fs::remove_file(&out);
+        let (code, err) = merge_of(&out, inputs);
+        assert_eq!(code, 2, "{inputs:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(wanted), "{err} lacks {wanted}");
+        assert!(!out.exists(), "a refused merge writes nothing");
+    };
+    refused(&[&s1, &s3], "missing shard 2/3");
+    refused(&[&s1, &s2, &s2, &s3], "shard 2/3 given twice");
+    // A shard of another sweep: same grid, another axial shift.
+    let other = tmp("other.csv");
+    let (code, _, err) = quadturn(&[
+        "sweep",
+        "--strategy",
+        "lateral-force",
+        "--propulsion",
+        "200:800:3",
+        "--intensity",
+        "0:300:4",
+        "--axial-shift",
+        "0,0.5",
+        "--shard",
+        "2/3",
+        "--out",
+        other.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    refused(&[&s1, &other, &s3], &format!("{}: a shard of another sweep", other.display()));
+    // Truncated: cut in the middle of a row, and cut at a row's end.
+    let text = std::fs::read_to_string(&s2).unwrap();
+    let cut = tmp("cut.csv");
+    std::fs::write(&cut, &text[..text.len() - 20]).unwrap();
+    refused(&[&s1, &cut, &s3], &format!("{}: truncated", cut.display()));
+    let last_row = text.trim_end().rfind('\n').unwrap() + 1;
+    std::fs::write(&cut, &text[..last_row]).unwrap();
+    refused(&[&s1, &cut, &s3], &format!("{}: truncated: 7 rows where its identity line says 8", cut.display()));
+    // CSV and JSON mixed; a file that is not a sweep file.
+    let j2 = small("mj2.json", Some("2/3")).0;
+    refused(&[&s1, &j2, &s3], &format!("{}: a JSON file among CSV files", j2.display()));
+    let plain = tmp("plain.csv");
+    std::fs::write(&plain, "cell,propulsion\n0,330\n").unwrap();
+    refused(&[&s1, &plain, &s3], &format!("{}: not a sweep file", plain.display()));
+    // All well: exit 0, byte for byte the unsharded file.
+    let (code, err) = merge_of(&out, &[&s3, &s1, &s2]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), small("mwhole.csv", None).1);
+}
+
+#[test]
+fn a_slurm_array_of_concurrent_shards_merges_to_the_unsharded_sweep() {
+    // examples/cluster/sweep-array.sbatch is a bash script: run its N tasks at once with the
+    // job array's variables set, as Slurm would, then its merge job.
+    let dir = tmp("slurm");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let bin = env!("CARGO_BIN_EXE_quadturn");
+    let grid = "--strategy lateral-force --propulsion 200:800:3 --intensity 0:300:4 --axial-shift 0,1";
+    let n = 3;
+    let tasks: Vec<std::process::Child> = (1..=n)
+        .map(|k| {
+            Command::new("bash")
+                .arg(format!("{root}/examples/cluster/sweep-array.sbatch"))
+                .env("SLURM_ARRAY_TASK_ID", k.to_string())
+                .env("SLURM_ARRAY_TASK_COUNT", n.to_string())
+                .env("SLURM_CPUS_PER_TASK", "1")
+                .env("QUADTURN", bin)
+                .env("SWEEP_ARGS", grid)
+                .env("SWEEP_DIR", &dir)
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .expect("bash runs")
+        })
+        .collect();
+    for t in tasks {
+        let out = t.wait_with_output().unwrap();
+        let log = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{log}");
+        // Not a terminal: plain progress lines, no carriage returns.
+        assert!(!log.contains('\r') && log.contains("cells"), "{log}");
+    }
+    let merge = Command::new("bash")
+        .arg(format!("{root}/examples/cluster/merge.sbatch"))
+        .env("QUADTURN", bin)
+        .env("SWEEP_DIR", &dir)
+        .env("SLURM_ARRAY_TASK_COUNT", n.to_string())
+        .output()
+        .unwrap();
+    assert!(merge.status.success(), "{}", String::from_utf8_lossy(&merge.stderr));
+    let merged = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    assert_eq!(merged, small("slurm-whole.csv", None).1);
 }

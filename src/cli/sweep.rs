@@ -3,7 +3,8 @@
 //! renamed, so an interrupted run leaves no half-written file).
 
 use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
-use crate::experiments::sweep::{self, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER, RANGE_FORM};
+use crate::experiments::sweep::{self, Kind, Strategy, SweepSpec, RANGE_FORM};
+use crate::experiments::sweep_file;
 use crate::model::params::Params;
 use crate::output::{write_atomic, Progress};
 use std::path::{Path, PathBuf};
@@ -161,14 +162,6 @@ fn is_json(path: &Path) -> bool {
     path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json"))
 }
 
-fn render(results: &[CellResult], json: bool) -> String {
-    if json {
-        serde_json::to_string_pretty(results).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}")) + "\n"
-    } else {
-        sweep::to_csv(results)
-    }
-}
-
 pub fn sweep(a: &SweepArgs) -> i32 {
     let cells = a.spec.cells();
     let total = cells.iter().filter(|c| sweep::in_shard(c.index, a.shard)).count();
@@ -195,7 +188,7 @@ pub fn sweep(a: &SweepArgs) -> i32 {
         }
     };
     let stable = results.iter().filter(|r| r.stable).count();
-    if let Err(e) = write_atomic(&a.out, &render(&results, is_json(&a.out))) {
+    if let Err(e) = write_atomic(&a.out, &sweep_file::render(&a.spec, a.shard, &results, is_json(&a.out))) {
         eprintln!("quadturn: cannot write {}: {e}", a.out.display());
         return 1;
     }
@@ -203,63 +196,31 @@ pub fn sweep(a: &SweepArgs) -> i32 {
     0
 }
 
-/// Rows of shard files, merged back into the sweep's order (by cell index).
+/// Shard files put back together in the sweep's order (`sweep_file::merge`, which refuses a
+/// broken set with exit code 2).
 pub fn merge(a: &MergeArgs) -> i32 {
-    let json = is_json(&a.out);
-    let mut rows: Vec<(usize, String)> = Vec::new();
-    let mut values: Vec<serde_json::Value> = Vec::new();
+    let mut files = Vec::with_capacity(a.inputs.len());
     for path in &a.inputs {
-        let text = match std::fs::read_to_string(path) {
-            Ok(t) => t,
+        match std::fs::read_to_string(path) {
+            Ok(t) => files.push((path.display().to_string(), t)),
             Err(e) => {
                 eprintln!("quadturn: cannot read {}: {e}", path.display());
                 return 1;
             }
-        };
-        if json {
-            match serde_json::from_str::<Vec<serde_json::Value>>(&text) {
-                Ok(v) => values.extend(v),
-                Err(e) => {
-                    eprintln!("quadturn: {} is not a sweep JSON file: {e}", path.display());
-                    return 2;
-                }
-            }
-            continue;
-        }
-        let mut lines = text.lines();
-        if lines.next() != Some(CSV_HEADER) {
-            eprintln!("quadturn: {} is not a sweep CSV file (its header differs)", path.display());
-            return 2;
-        }
-        for line in lines.filter(|l| !l.is_empty()) {
-            match line.split(',').next().and_then(|c| c.parse::<usize>().ok()) {
-                Some(i) => rows.push((i, line.to_string())),
-                None => {
-                    eprintln!("quadturn: {}: a row without a cell index: {line}", path.display());
-                    return 2;
-                }
-            }
         }
     }
-    let text = if json {
-        values.sort_by_key(|v| v["cell"]["index"].as_u64().unwrap_or(u64::MAX));
-        serde_json::to_string_pretty(&values).unwrap_or_default() + "\n"
-    } else {
-        rows.sort_by_key(|r| r.0);
-        let mut s = String::from(CSV_HEADER);
-        s.push('\n');
-        for (_, r) in &rows {
-            s.push_str(r);
-            s.push('\n');
+    let text = match sweep_file::merge(&files, is_json(&a.out)) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("quadturn: merge refused: {e}");
+            return 2;
         }
-        s
     };
-    let n = if json { values.len() } else { rows.len() };
     if let Err(e) = write_atomic(&a.out, &text) {
         eprintln!("quadturn: cannot write {}: {e}", a.out.display());
         return 1;
     }
-    eprintln!("quadturn merge: {n} cells from {} files -> {}", a.inputs.len(), a.out.display());
+    eprintln!("quadturn merge: {} files -> {}", a.inputs.len(), a.out.display());
     0
 }
 

@@ -6,3 +6,4 @@
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
 pub mod sweep;
+pub mod sweep_file;
