@@ -72,3 +72,39 @@ fn bad_input_gets_one_line_naming_parameter_value_and_range() {
     one(&["sequence", "--schedule", bad.to_str().unwrap()], "steps[0].set.bending: invalid bending = 3: valid range is [-2, 2] rad");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn steer_map_regenerates_the_shipped_turning_map_byte_for_byte() {
+    let dir = std::env::temp_dir().join(format!("quadturn-steer-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("turning_map_data.rs");
+    let (code, _, err) = quadturn(&["steer-map", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    // One capacity line per configuration on stderr.
+    assert_eq!(err.lines().filter(|l| l.contains("capacity by propulsion")).count(), 5, "{err}");
+    let shipped = include_str!("../src/steering/turning_map_data.rs");
+    assert!(std::fs::read_to_string(&out).unwrap() == shipped, "run `quadturn steer-map --out src/steering/turning_map_data.rs`: the shipped map is stale");
+    let (code, _, err) = quadturn(&["steer-map"]);
+    assert_eq!((code, err.trim()), (2, "quadturn: missing --out: valid form is a file path"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn steer_report_regenerates_docs_steering() {
+    let dir = std::env::temp_dir().join(format!("quadturn-steer-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (code, table, err) = quadturn(&["steer-report", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("courses x 5 policies"), "{err}");
+    // Every file of docs/steering, byte for byte (the table printed is steering.csv's summary).
+    let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/steering");
+    let mut names: Vec<String> = std::fs::read_dir(&docs).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert!(names.len() >= 9, "{names:?}");
+    for name in &names {
+        let fresh = std::fs::read(dir.join(name)).unwrap_or_default();
+        assert!(fresh == std::fs::read(docs.join(name)).unwrap(), "{name}: run `quadturn steer-report --out docs/steering`");
+    }
+    assert!(table.lines().count() > 40, "{table}");
+    std::fs::remove_dir_all(&dir).ok();
+}

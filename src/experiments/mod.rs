@@ -5,5 +5,6 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
+pub mod presets;
 pub mod sweep;
 pub mod sweep_file;

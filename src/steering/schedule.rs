@@ -660,20 +660,34 @@ mod tests {
         .unwrap();
         let (report, _) = run(&params, &s, 6.0).unwrap();
         assert!(!report.fell);
-        let (report_events, sim) = {
-            let mut sim = Simulation::new(&params).unwrap();
-            sim.advance(6.0);
-            (report, sim)
-        };
-        let tds = |l: Limb| -> Vec<f64> { sim.events().iter().filter(|e| e.limb == l && e.kind == Transition::Touchdown).map(|e| e.t).collect() };
-        // Until the first step applies the run is the plain one, so its touchdowns are the same.
+        assert_eq!(report.not_applied, Vec::<usize>::new());
+        // The same run by hand, to read its footfalls.
+        let mut sim = Simulation::new(&params).unwrap();
+        let mut r = Runner::new(s, &sim);
+        while sim.time() < 6.0 - 1e-9 {
+            let h = r.tick_length(sim.time(), params.numerics.dt, CONTROL_PERIOD.min(6.0 - sim.time()));
+            let c = r.update(&sim);
+            sim.apply_controls(c);
+            sim.advance(h);
+        }
+        let applied = r.applied();
+        assert_eq!(
+            applied.iter().map(|a| (a.index, a.trigger_time, a.applied_at)).collect::<Vec<_>>(),
+            report.applied.iter().map(|a| (a.index, a.trigger_time, a.applied_at)).collect::<Vec<_>>()
+        );
+        let tds = |l: Limb| -> Vec<f64> { sim.events().iter().filter(|e| e.limb == l && e.kind == Transition::Touchdown && e.t > 0.0).map(|e| e.t).collect() };
+        // No phase: the third LF touchdown triggers, applied within one step of it.
         let lf3 = tds(Limb::LF)[2];
-        let a0 = &report_events.applied[0];
-        assert_eq!(a0.index, 0);
-        assert_eq!(a0.trigger_time, lf3);
+        let a0 = &applied[0];
+        assert_eq!((a0.index, a0.trigger_time), (0, lf3));
         assert!(a0.applied_at >= lf3 && a0.applied_at - lf3 <= 0.002 + 1e-12, "{a0:?}");
-        let a1 = &report_events.applied[1];
-        assert!(a1.trigger_time > a1.applied_at - 1e-9 && (a1.applied_at - a1.trigger_time).abs() < 1e-9, "{a1:?}");
-        assert_eq!(report_events.not_applied, Vec::<usize>::new());
+        // Phase 0.5: half of RH's last stride period after its fourth touchdown, applied then.
+        let rh = tds(Limb::RH);
+        let want = rh[3] + 0.5 * (rh[3] - rh[2]);
+        let a1 = &applied[1];
+        assert_eq!(a1.index, 1);
+        assert!((a1.trigger_time - want).abs() < 1e-12, "{a1:?}, want {want} (RH touchdowns {rh:?})");
+        assert!((a1.applied_at - want).abs() < 1e-9, "{a1:?}");
+        assert!(a1.trigger_time - rh[3] > 0.4 * (rh[3] - rh[2]), "the delay is half a stride, not less");
     }
 }

@@ -3,6 +3,7 @@
 
 use super::convert::{control_spec, js_err, to_js};
 use super::frame::{offsets, TRACE_POINTS};
+use crate::experiments::presets::PRESETS;
 use crate::model::dynamics::MAX_PUSH;
 use crate::model::params::{Controls, Group, Params, TABLE};
 use crate::model::strategy::Strategy;
@@ -13,25 +14,6 @@ use crate::steering::schedule;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
-
-#[derive(Serialize)]
-struct Preset {
-    id: &'static str,
-    name: &'static str,
-    description: &'static str,
-    controls: Controls,
-}
-
-fn preset_list() -> Vec<Preset> {
-    let c = |propulsion, bending, lateral_force, lateral_shift, axial_shift| Controls { propulsion, bending, lateral_force, lateral_shift, axial_shift };
-    vec![
-        Preset { id: "straight", name: "Straight walking", description: "About 10 cm/s with a 1 cm axial shift: a symmetric lateral-sequence walk (LH, LF, RH, RF), three paws down most of the time.", controls: c(330.0, 0.0, 0.0, 0.0, 1.0) },
-        Preset { id: "bending-slow", name: "Bending at low speed", description: "About 2.4 cm/s: bending the body 0.5 rad turns sharply (radius about 5 cm); the paper's best strategy below 5 cm/s.", controls: c(100.0, 0.5, 0.0, 0.0, 1.0) },
-        Preset { id: "lateral-force-medium", name: "Lateral force at medium speed", description: "About 9 cm/s: 200 dyn pushed sideways by each forelimb in stance; the paper's best strategy at 5-15 cm/s.", controls: c(330.0, 0.0, 200.0, 0.0, 1.0) },
-        Preset { id: "lateral-shift-fast", name: "Lateral shift at high speed", description: "About 22 cm/s: every paw lands 0.5 cm to the right, so propulsion pushes left; the paper's best strategy at 15-40 cm/s, with 0.4 cm axial shift.", controls: c(850.0, 0.0, 0.0, 0.5, 0.4) },
-        Preset { id: "bending-lateral-force", name: "Bending plus lateral force", description: "About 2.2 cm/s: 0.5 rad of bending with 20 dyn of lateral force turns sharper than bending alone (radius about 3.7 cm).", controls: c(100.0, 0.5, 20.0, 0.0, 1.0) },
-    ]
-}
 
 /// The parameter table: name, symbol, unit, default, range, step, group, doc of every parameter.
 #[wasm_bindgen(js_name = parameterTable)]
@@ -58,7 +40,7 @@ pub fn check_control(name: &str, value: f64) -> Result<(), JsError> {
 /// Presets for the regimes the paper discusses.
 #[wasm_bindgen]
 pub fn presets() -> Result<JsValue, JsError> {
-    to_js(&preset_list())
+    to_js(&PRESETS)
 }
 
 /// Offsets into the frame buffer, by name.

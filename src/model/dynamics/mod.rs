@@ -480,18 +480,19 @@ impl Simulation {
 mod tests {
     use super::*;
 
-    /// The force of limb `i` with its paw placed at `paw_body` (body frame) and the body at
-    /// yaw `yaw`.
-    fn force_with_paw(controls: Controls, i: usize, paw_body: DVec2, yaw: f64) -> DVec2 {
+    /// The force of limb `i` (propulsion plus lateral force, and its lateral part) with its paw
+    /// placed at `paw_body` (body frame) and the body at yaw `yaw`, through the simulation's own
+    /// path: its stance pushers rebuilt by `rebuild_pushers`, read back by `snapshot`.
+    fn force_with_paw(controls: Controls, i: usize, paw_body: DVec2, yaw: f64) -> (DVec2, DVec2) {
         let mut sim = Simulation::new(&Params { controls, ..Params::default() }).unwrap();
-        let rot = Rot::new(yaw);
-        sim.limbs[i].paw = rot.apply(paw_body);
-        let mut p = sim.pushers[0];
-        p.paw = sim.limbs[i].paw;
-        p.target = sim.geom.limbs[i].target;
-        p.push_frame = sim.geom.limbs[i].push_frame.0;
-        p.lateral = if i < 2 { controls.lateral_force } else { 0.0 };
-        sim.limb_force(&p, rot, DVec2::ZERO).0
+        assert_eq!(sim.stance_count(), 4, "every limb starts in stance");
+        sim.state.pos = DVec2::ZERO;
+        sim.state.yaw = yaw;
+        sim.rot = Rot::new(yaw);
+        sim.limbs[i].paw = sim.rot.apply(paw_body);
+        sim.rebuild_pushers();
+        let l = sim.snapshot().limbs[i];
+        (l.force, l.lateral)
     }
 
     #[test]
@@ -499,10 +500,10 @@ mod tests {
         let c = Controls::default();
         for yaw in [0.0, 0.7] {
             // Paw drifted 1 cm back from its target: the force is F0 along the body axis.
-            let f = force_with_paw(c, Limb::LH.index(), DVec2::new(-1.0, 1.0), yaw);
+            let (f, _) = force_with_paw(c, Limb::LH.index(), DVec2::new(-1.0, 1.0), yaw);
             assert!((f - Rot::new(yaw).apply(DVec2::X) * c.propulsion).length() < 1e-9, "{f}");
             // No displacement at all (an unshifted touchdown): along the body axis too.
-            let f = force_with_paw(c, Limb::RF.index(), DVec2::new(5.0, -1.0), yaw);
+            let (f, _) = force_with_paw(c, Limb::RF.index(), DVec2::new(5.0, -1.0), yaw);
             assert!((f - Rot::new(yaw).apply(DVec2::X) * c.propulsion).length() < 1e-9, "{f}");
         }
     }
@@ -515,7 +516,7 @@ mod tests {
         for i in 0..4 {
             let td = sim.geom.limbs[i].touchdown;
             assert!((td - sim.geom.limbs[i].target - DVec2::new(0.0, -0.3)).length() < 1e-12);
-            let f = force_with_paw(c, i, td + DVec2::new(-1.0, 0.0), 0.0);
+            let (f, _) = force_with_paw(c, i, td + DVec2::new(-1.0, 0.0), 0.0);
             assert!(f.y > 0.0 && f.x > 0.0, "{f}");
             assert!((f.length() - c.propulsion).abs() < 1e-9);
             assert!((f.y / f.x - 0.3).abs() < 1e-12, "direction paw -> target");
@@ -526,11 +527,17 @@ mod tests {
     fn lateral_force_acts_on_forelimbs_only_across_the_body_axis() {
         let c = Controls { lateral_force: 100.0, ..Controls::default() };
         let yaw = 0.3;
-        let fore = force_with_paw(c, Limb::LF.index(), DVec2::new(4.0, 1.0), yaw);
-        let hind = force_with_paw(c, Limb::LH.index(), DVec2::new(-1.0, 1.0), yaw);
         let axis = Rot::new(yaw).apply(DVec2::X);
-        assert!((fore - (axis * 330.0 + axis.perp() * 100.0)).length() < 1e-9);
-        assert!((hind - axis * 330.0).length() < 1e-9);
+        for (limb, paw) in [(Limb::LF, DVec2::new(4.0, 1.0)), (Limb::RF, DVec2::new(4.0, -1.0))] {
+            let (f, lateral) = force_with_paw(c, limb.index(), paw, yaw);
+            assert!((f - (axis * 330.0 + axis.perp() * 100.0)).length() < 1e-9, "{limb:?}: {f}");
+            assert!((lateral - axis.perp() * 100.0).length() < 1e-9, "{limb:?}: {lateral}");
+        }
+        for (limb, paw) in [(Limb::LH, DVec2::new(-1.0, 1.0)), (Limb::RH, DVec2::new(-1.0, -1.0))] {
+            let (f, lateral) = force_with_paw(c, limb.index(), paw, yaw);
+            assert!((f - axis * 330.0).length() < 1e-9, "{limb:?}: {f}");
+            assert_eq!(lateral, DVec2::ZERO, "{limb:?}: hindlimbs get no lateral force");
+        }
     }
 
     #[test]

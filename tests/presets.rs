@@ -1,0 +1,37 @@
+//! Each preset of the page is in the regime it names (experiments::presets): straight walking is
+//! straight; each turning preset turns steadily left, sharper than a 20-cm radius, at a speed in
+//! the band where the paper finds its strategy best; bending plus lateral force turns sharper
+//! than bending alone at the same speed. Natively and under Node (wasm).
+
+mod common;
+use common::outcome;
+use quadturn::experiments::presets::{preset, Regime, MIN_TURN_CURVATURE, PRESETS, STRAIGHT_CURVATURE};
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+#[test]
+fn every_preset_is_in_the_regime_it_names() {
+    for p in &PRESETS {
+        let o = outcome(p.controls);
+        assert!(o.stable, "{}: {:?}", p.id, o.failure);
+        let v = o.speed.unwrap();
+        match p.regime {
+            Regime::Straight => {
+                let k = o.curvature.unwrap();
+                assert!(k.abs() < STRAIGHT_CURVATURE, "{}: curvature {k}", p.id);
+            }
+            Regime::Turn { low, high } => {
+                let k = o.steady_curvature().unwrap_or_else(|| panic!("{}: not a steady turn: {o:?}", p.id));
+                assert!(k > MIN_TURN_CURVATURE, "{}: curvature {k}", p.id);
+                assert!((low..high).contains(&v), "{}: {v} cm/s outside [{low}, {high})", p.id);
+            }
+        }
+    }
+}
+
+#[test]
+fn bending_plus_lateral_force_turns_sharper_than_bending_alone() {
+    let k = |id: &str| outcome(preset(id).unwrap().controls).steady_curvature().unwrap();
+    let (pair, bending) = (k("bending-lateral-force"), k("bending-slow"));
+    assert!(pair > 1.2 * bending, "pair {pair} vs bending {bending}");
+}
