@@ -5,7 +5,7 @@ use crate::model::dynamics::{Failure, Simulation, Stats};
 use crate::model::geometry::Limb;
 use crate::model::limbs::LimbEvent;
 use crate::model::metrics::{duty_ratios, mean_and_spread, measure_window, steady_curvature};
-use crate::model::params::{Controls, ParamError, Params};
+use crate::model::params::{Body, Controls, ParamError, Params};
 use serde::{Deserialize, Serialize};
 
 /// Durations of the protocol's phases (s).
@@ -22,8 +22,17 @@ pub struct Protocol {
     pub measure: f64,
 }
 
-/// Interval (s) at which the protocol updates the ramped controls.
+/// Interval (s) at which the protocol updates the ramped controls, for the mouse of Table 1 (see
+/// [`control_period`]); the interactive runs (page, pilot, schedules) tick at this interval.
 pub const CONTROL_PERIOD: f64 = 0.01;
+
+/// The protocol's control tick for this body: `CONTROL_PERIOD` scaled by the body's time scale
+/// sqrt(L / g) against Table 1's, so that a geometrically similar body sees the same input at
+/// the same dimensionless times (exactly `CONTROL_PERIOD` for Table 1's body).
+pub fn control_period(body: &Body) -> f64 {
+    let table = Body::default();
+    CONTROL_PERIOD * ((body.length / body.gravity) / (table.length / table.gravity)).sqrt()
+}
 
 /// Default phase lengths in strides.
 const WARMUP_STRIDES: f64 = 8.0;
@@ -90,12 +99,13 @@ impl Protocol {
 }
 
 /// The model's straight-walking stride period at these parameters (s), fitted to runs of this
-/// implementation: speed about 0.0297 F0 cm/s, stride length about 6.8 (D - a) / D cm.
+/// implementation: speed about 2.97 F0 / lambda (0.0297 cm/s per dyn for Table 1's lambda),
+/// stride length about 1.36 (D - a), written 6.8 (D - a) / 5 cm.
 pub fn estimated_stride_period(p: &Params) -> f64 {
     let b = &p.body;
     let travel = (b.max_displacement - p.controls.axial_shift) / 5.0;
     let speed = 0.0297 * p.controls.propulsion * (100.0 / b.friction);
-    6.8 * travel * (b.max_displacement / 5.0) / speed
+    6.8 * travel / speed
 }
 
 /// Phase of the protocol.
@@ -231,12 +241,12 @@ pub struct WarmedUp {
     next_tick: u64,
 }
 
-fn ticks(protocol: &Protocol) -> u64 {
-    (protocol.total() / CONTROL_PERIOD).ceil() as u64
+fn ticks(protocol: &Protocol, tick: f64) -> u64 {
+    (protocol.total() / tick).ceil() as u64
 }
 
-fn tick_span(k: u64, protocol: &Protocol) -> (f64, f64) {
-    (k as f64 * CONTROL_PERIOD, ((k + 1) as f64 * CONTROL_PERIOD).min(protocol.total()))
+fn tick_span(k: u64, protocol: &Protocol, tick: f64) -> (f64, f64) {
+    (k as f64 * tick, ((k + 1) as f64 * tick).min(protocol.total()))
 }
 
 /// Straight walking through the warm-up.
@@ -246,8 +256,9 @@ pub fn warm_up(params: &Params, protocol: &Protocol) -> Result<WarmedUp, ParamEr
     let start = Params { controls: params.controls.with_asymmetry_gain(0.0), ..*params };
     let mut sim = Simulation::with_start(&start, params.controls.turn_sign())?;
     let mut k = 0;
-    while k < ticks(protocol) && sim.failure().is_none() {
-        let (t0, t1) = tick_span(k, protocol);
+    let tick = control_period(&params.body);
+    while k < ticks(protocol, tick) && sim.failure().is_none() {
+        let (t0, t1) = tick_span(k, protocol, tick);
         if protocol.gain(0.5 * (t0 + t1)) != 0.0 {
             break;
         }
@@ -264,11 +275,12 @@ pub fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol) -> Outcome {
     let mut gain = 0.0;
     // The ramp moves in ticks of CONTROL_PERIOD, whatever the integration step, so runs at
     // different steps see the same input and converge to the same answer.
-    for k in next_tick..ticks(protocol) {
+    let tick = control_period(&params.body);
+    for k in next_tick..ticks(protocol, tick) {
         if sim.failure().is_some() {
             break;
         }
-        let (t0, t1) = tick_span(k, protocol);
+        let (t0, t1) = tick_span(k, protocol, tick);
         let g = protocol.gain(0.5 * (t0 + t1));
         if g != gain {
             gain = g;

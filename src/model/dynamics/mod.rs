@@ -28,8 +28,9 @@ use serde::Serialize;
 const MIN_DISPLACEMENT: f64 = 1e-9;
 /// COM height, as a fraction of H, below which two-limb support counts as a fall.
 pub const MIN_COM_HEIGHT_FRACTION: f64 = 0.5;
-/// Largest axial shift (cm) the starting stagger is laid out for.
-pub const START_AXIAL_SHIFT: f64 = 1.0;
+/// Largest axial shift the starting stagger is laid out for, as a fraction of D: 1 cm for the
+/// mouse of Table 1 (a length, so that a geometrically scaled body starts alike).
+pub const START_AXIAL_SHIFT: f64 = 0.2;
 /// Loads within this fraction of mg of zero count as zero: the limb lifts only if its load is
 /// not rising. A limb that lands just as the COM crosses the opposite support edge starts at
 /// G = 0 exactly, and rounding alone must not decide whether it stays down.
@@ -142,7 +143,7 @@ impl Simulation {
         // shift is stable once reached (docs/MODEL.md point 10).
         let covered = [0.25, 0.75, 0.5, 0.0];
         let right = turn_sign < 0.0;
-        let layout = Controls { axial_shift: p.controls.axial_shift.min(START_AXIAL_SHIFT), ..p.controls };
+        let layout = Controls { axial_shift: p.controls.axial_shift.min(START_AXIAL_SHIFT * p.body.max_displacement), ..p.controls };
         let start_geom = Geometry::new(&p.body, &layout, &p.variant);
         let limbs = Limb::ALL.map(|l| {
             let g = &start_geom.limbs[l.index()];
