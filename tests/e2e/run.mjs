@@ -667,8 +667,8 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
     console.log(`figures: CSV ${lines.length - 1} rows, ${stable} stable`);
     // The same grid on three workers (so columns arrive in another order): the same CSV, byte for byte.
     const again = await page.evaluate(async () => {
-      const { SweepPool } = await import('./js/sweep-pool.js');
-      const { makeGrid, toCsv } = await import('./js/sweep-grid.js');
+      const { SweepPool } = await import('./js/figures/sweep-pool.js');
+      const { makeGrid, toCsv } = await import('./js/figures/sweep-grid.js');
       const { default: init, strategies } = await import('./pkg/quadturn.js');
       await init();
       const grid = makeGrid({ kind: 'lateral-force', n: 10, axialShift: 1, s: null }, strategies());
@@ -753,7 +753,7 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
 
     // A worker's error comes back as an error, not silence.
     const message = await page.evaluate(async () => {
-      const { SweepPool } = await import('./js/sweep-pool.js');
+      const { SweepPool } = await import('./js/figures/sweep-pool.js');
       const pool = new SweepPool(2);
       try {
         await pool.run([{ base: { propulsion: -5, 'axial-shift': 1 }, cells: [{}] }], () => {});

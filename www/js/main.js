@@ -4,18 +4,18 @@ import init, {
   Simulation, controlTable, presets as presetList, frameLayout, checkControl,
   courses, policies, configurations, exampleSchedules, pushLimit,
 } from '../pkg/quadturn.js';
-import { StateViews, namedControls as named } from './state.js';
-import { Loop } from './loop.js';
-import { Renderer } from './draw.js';
-import { Footfalls } from './footfall.js';
-import { ControlPanel, bindShortcuts } from './controls.js';
-import { showReadout, showTimings } from './readouts.js';
-import { readUrl, writeUrl } from './url.js';
-import { SteerPanel } from './steer.js';
-import { Pusher, PUSH_PER_CM, BUTTON_PUSH } from './push.js';
-import { bindGestures } from './gestures.js';
-import { Ghost } from './ghost.js';
-import { SequencePanel } from './sequence.js';
+import { StateViews, namedControls as named } from './play/state.js';
+import { Loop } from './play/loop.js';
+import { Renderer } from './play/draw.js';
+import { Footfalls } from './play/footfall.js';
+import { ControlPanel, bindShortcuts } from './controls/controls.js';
+import { showReadout, showTimings } from './play/readouts.js';
+import { readUrl, writeUrl } from './controls/url.js';
+import { SteerPanel } from './steering/steer.js';
+import { Pusher, PUSH_PER_CM, BUTTON_PUSH } from './steering/push.js';
+import { bindGestures } from './play/gestures.js';
+import { Ghost } from './steering/ghost.js';
+import { SequencePanel } from './steering/sequence.js';
 
 const $ = (id) => document.getElementById(id);
 const TURNING = ['bending', 'lateral-force', 'lateral-shift'];

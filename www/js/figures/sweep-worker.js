@@ -4,7 +4,7 @@
 // the wasm itself), then {type: 'column', col, base, cells}. Out: {type: 'column', col, results,
 // ms} or {type: 'error', col, message}; nothing thrown here is lost.
 
-import init, { sweepGroup } from '../pkg/quadturn.js';
+import init, { sweepGroup } from '../../pkg/quadturn.js';
 
 let ready = null;
 

@@ -3,7 +3,7 @@
 // while columns remain. The wasm is compiled once here and passed to every worker.
 
 const WORKER_URL = new URL('./sweep-worker.js', import.meta.url);
-const WASM_URL = new URL('../pkg/quadturn_bg.wasm', import.meta.url);
+const WASM_URL = new URL('../../pkg/quadturn_bg.wasm', import.meta.url);
 
 export const POOL_SIZE = Math.min(8, Math.max(2, navigator.hardwareConcurrency || 2));
 

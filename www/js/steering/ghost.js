@@ -2,7 +2,7 @@
 // side with its own controls or its own goal policy, drawn faded on the same canvas. It steps
 // in the same loop as the model, so both see the same simulated time.
 
-import { StateViews, namedControls } from './state.js';
+import { StateViews, namedControls } from '../play/state.js';
 
 const $ = (id) => document.getElementById(id);
 const NAMES = {

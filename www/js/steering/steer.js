@@ -3,7 +3,7 @@
 // controller is using now and how well it follows, and announce the end. The controller
 // itself is the model's (Simulation.setGoal); this module only asks and shows.
 
-import { tagColour } from './draw.js';
+import { tagColour } from '../play/draw.js';
 
 const $ = (id) => document.getElementById(id);
 const MINUS = '\u2212';

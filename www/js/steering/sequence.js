@@ -2,7 +2,7 @@
 // n-th touchdown (Simulation.setSchedule), edited as JSON, run from a reset, and followed as
 // its steps are applied. The schedule's timing is the model's; this module asks and shows.
 
-import { namedControls } from './state.js';
+import { namedControls } from '../play/state.js';
 
 const $ = (id) => document.getElementById(id);
 

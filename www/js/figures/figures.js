@@ -4,7 +4,7 @@
 // keys) reads it out; a click or Enter loads it into the live model with its signs; the
 // computed cells export as CSV and the panel as PNG.
 
-import init, { strategies as strategyTable, checkControl } from '../pkg/quadturn.js';
+import init, { strategies as strategyTable, checkControl } from '../../pkg/quadturn.js';
 import { makeGrid, parseKind, cellControls, cellText, describe, toCsv, fmt } from './sweep-grid.js';
 import { SweepPool, POOL_SIZE } from './sweep-pool.js';
 import { Heatmap, curvatureRange, render } from './heatmap.js';

@@ -4,8 +4,8 @@
 // bar, and one highlighted cell. Drawn in CSS pixels on a devicePixelRatio-sized canvas; the same
 // function draws the PNG export.
 
-import { fitCanvas } from './canvas.js';
-import { PALETTE } from './draw.js';
+import { fitCanvas } from '../play/canvas.js';
+import { PALETTE } from '../play/draw.js';
 import { viridis, diverging, rgb } from './colormap.js';
 import { SPEED_PER_DYN, intensityLabel } from './sweep-grid.js';
 
