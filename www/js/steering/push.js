@@ -39,8 +39,10 @@ export class Pusher {
     const size = Math.hypot(jx, jy);
     const capped = size > this.limit;
     if (capped) {
-      jx *= this.limit / size;
-      jy *= this.limit / size;
+      // Just inside the limit: scaled to exactly the limit, rounding may leave it a hair over.
+      const k = (this.limit / size) * (1 - 1e-12);
+      jx *= k;
+      jy *= k;
     }
     return { jx, jy, size: Math.min(size, this.limit), capped };
   }
