@@ -1,2 +1,3 @@
-// `node --test tests/e2e/` only picks files named like *.test.mjs; this runs run.mjs under it.
+// `node --test tests/e2e/` only picks files named like *.test.mjs: this runs the test files in
+// one process, with one server and one browser (harness.mjs).
 import './run.mjs';

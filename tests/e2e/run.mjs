@@ -1,343 +1,26 @@
-// End-to-end test of the browser visualizer (www/, built into dist/).
+// End-to-end tests of the page (www/, built into dist/), in headless Chromium:
 //
-//   node --test tests/e2e/        or        node tests/e2e/run.mjs
+//   node --test tests/e2e/        or        node --test tests/e2e/e2e.test.mjs
 //
-// Serves QUADTURN_DIST (default: <repo>/dist) from a static server on 127.0.0.1 under the
-// sub-path /sub/path/, drives /usr/bin/chromium with playwright-core, writes
-// test-artifacts/visualizer.png and prints the page's perf readouts.
-// Setup: (cd tests/e2e && npm ci); Chromium from Debian (apt-get install chromium).
+// The harness (harness.mjs) serves QUADTURN_DIST (default: <repo>/dist) under the sub-path
+// /sub/path/ on 127.0.0.1 and drives /usr/bin/chromium with playwright-core. This file: the
+// model's controls, the keyboard, links, labels, the figures, goals, pushes, the ghost and
+// sequences. page.mjs: the screens' fit, the embed, touch, Reset all, projector mode, the CSP
+// and the regressions the earlier suite let through. Setup: (cd tests/e2e && npm ci);
+// Chromium from Debian (apt-get install chromium).
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import {
+  ROOT, ARTIFACTS, WAIT, TEST_TIMEOUT, origin, loadPage, withPage, text, readNumber, value, snapshot,
+  failureText, sleep, waitFor, readSettled, setSlider, waitReadout, canvasStats, EXPECT_NO_FAILURE,
+  goScreen, copyLink, fastForward,
+} from './harness.mjs';
+import { SUB } from './helpers.mjs';
 
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, '../..');
-const DIST = path.resolve(process.env.QUADTURN_DIST || path.join(ROOT, 'dist'));
-const ARTIFACTS = path.join(ROOT, 'test-artifacts');
-const SUB = '/sub/path/';
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const WAIT = 30_000; // the longest any single page-level wait may take
-const TEST_TIMEOUT = 90_000;
-
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.json': 'application/json',
-  '.map': 'application/json',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-  '.ico': 'image/x-icon',
-  '.txt': 'text/plain; charset=utf-8',
-  '.woff2': 'font/woff2',
-};
-
-// ---------------------------------------------------------------- static server
-
-function startServer(dir) {
-  const server = http.createServer((req, res) => {
-    const send = (status, body, type = 'text/plain; charset=utf-8') => {
-      res.writeHead(status, { 'Content-Type': type, 'Cache-Control': 'no-store' });
-      res.end(req.method === 'HEAD' ? undefined : body);
-    };
-    if (req.method !== 'GET' && req.method !== 'HEAD') return send(405, 'method not allowed');
-    let pathname;
-    try {
-      pathname = decodeURIComponent(new URL(req.url, 'http://127.0.0.1').pathname);
-    } catch {
-      return send(400, 'bad url');
-    }
-    if (pathname === SUB.slice(0, -1)) {
-      res.writeHead(301, { Location: SUB });
-      return res.end();
-    }
-    // Only the sub-path is served: a page that asks for /pkg/... instead of a relative URL gets 404.
-    if (!pathname.startsWith(SUB)) return send(404, 'not found');
-    let file = path.resolve(dir, '.' + path.posix.sep + pathname.slice(SUB.length));
-    if (file !== dir && !file.startsWith(dir + path.sep)) return send(403, 'forbidden');
-    fs.stat(file, (err, st) => {
-      if (!err && st.isDirectory()) file = path.join(file, 'index.html');
-      fs.readFile(file, (err2, data) => {
-        if (err2) return send(404, 'not found');
-        send(200, data, MIME[path.extname(file).toLowerCase()] || 'application/octet-stream');
-      });
-    });
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => resolve(server));
-  });
-}
-
-// ---------------------------------------------------------------- shared state
-
-let server;
-let browser;
-let origin; // http://127.0.0.1:PORT
-let base; // origin + SUB
-let notReadyCount = 0; // loads that never became ready
-
-before(async () => {
-  assert.ok(
-    fs.existsSync(path.join(DIST, 'index.html')),
-    `no index.html in ${DIST}: build the page first or set QUADTURN_DIST`,
-  );
-  assert.ok(fs.existsSync(CHROMIUM), `no Chromium at ${CHROMIUM} (apt-get install chromium)`);
-  server = await startServer(DIST);
-  origin = `http://127.0.0.1:${server.address().port}`;
-  base = origin + SUB;
-  browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: [
-      '--headless',
-      '--no-sandbox',
-      '--disable-gpu',
-      '--disable-quic',
-      '--no-first-run',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-    ],
-  });
-});
-
-after(async () => {
-  try {
-    if (browser) await browser.close();
-  } finally {
-    if (server) {
-      server.closeAllConnections?.();
-      await new Promise((resolve) => server.close(resolve));
-    }
-  }
-});
-
-// ---------------------------------------------------------------- helpers
-
-const isFavicon = (url) => {
-  try {
-    return new URL(url).pathname.endsWith('/favicon.ico');
-  } catch {
-    return false;
-  }
-};
-
-/**
- * Open a fresh context + page at SUB/index.html + query and wait for data-ready="1".
- * Returns { page, errors, requests, offsite, close }. `errors` collects console errors,
- * page errors, failed requests and responses >= 400 (favicon 404 excepted); `offsite`
- * collects requests to anywhere but the test server (they are aborted, never sent).
- */
-async function loadPage(query = '', { waitReady = true } = {}) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-  const errors = [];
-  const requests = [];
-  const offsite = [];
-  await context.route('**/*', (route) => {
-    const url = route.request().url();
-    if (url.startsWith(origin + '/')) return route.continue();
-    offsite.push(url);
-    return route.abort('blockedbyclient');
-  });
-  const page = await context.newPage();
-  page.on('console', (msg) => {
-    if (msg.type() !== 'error') return;
-    if (isFavicon(msg.location()?.url ?? '') && /404|Failed to load resource/.test(msg.text())) return;
-    errors.push(`console.error: ${msg.text()} (${msg.location()?.url ?? '?'})`);
-  });
-  page.on('pageerror', (err) => errors.push(`pageerror: ${err.stack || err.message || err}`));
-  page.on('request', (req) => requests.push(req.url()));
-  page.on('requestfailed', (req) => {
-    if (isFavicon(req.url())) return;
-    if (offsite.includes(req.url())) return; // reported through `offsite`
-    errors.push(`requestfailed: ${req.url()} (${req.failure()?.errorText})`);
-  });
-  page.on('response', (res) => {
-    if (res.status() >= 400 && !isFavicon(res.url())) {
-      errors.push(`HTTP ${res.status()}: ${res.url()}`);
-    }
-  });
-  const close = () => context.close().catch(() => {});
-  try {
-    await page.goto(`${base}index.html${query}`, { waitUntil: 'load', timeout: WAIT });
-    if (waitReady) {
-      // Bound the cost of a page that never starts: after two such loads, later ones wait 5 s.
-      const timeout = notReadyCount >= 2 ? 5000 : WAIT;
-      // An uncaught exception before ready ends the wait early (after a 2-s grace period).
-      const ready = () => page.evaluate(() => document.body?.dataset.ready === '1');
-      const end = Date.now() + timeout;
-      let firstError = 0;
-      while (!(await ready())) {
-        if (!firstError && errors.some((e) => e.startsWith('pageerror'))) firstError = Date.now();
-        if (Date.now() > end || (firstError && Date.now() - firstError > 2000)) {
-          notReadyCount++;
-          throw new Error(
-            `page never set data-ready="1" (waited ${Date.now() - (end - timeout)} ms)\n` +
-              [...errors, ...offsite.map((u) => `off-site request: ${u}`)].join('\n'),
-          );
-        }
-        await sleep(100);
-      }
-    }
-  } catch (e) {
-    await close();
-    throw e;
-  }
-  return { page, errors, requests, offsite, close };
-}
-
-/** Open a page, run fn({page, ...}), always close it; fails on uncaught page errors. */
-async function withPage(query, fn) {
-  const p = await loadPage(query);
-  try {
-    await fn(p);
-    const uncaught = p.errors.filter((e) => e.startsWith('pageerror'));
-    assert.deepEqual(uncaught, [], 'uncaught exceptions in the page');
-    assert.deepEqual(p.offsite, [], 'requests to hosts other than the test server');
-  } finally {
-    await p.close();
-  }
-}
-
-const text = (page, id) => page.$eval(`#${id}`, (el) => el.textContent.trim());
-
-/** parseFloat of an element's text (unicode minus accepted); NaN for "–" and the like. */
-async function readNumber(page, id) {
-  return parseFloat((await text(page, id)).replace(/\u2212/g, '-'));
-}
-
-const value = (page, id) => page.$eval(`#${id}`, (el) => el.value);
-
-/** Everything the page shows that is useful when a wait times out. */
-async function snapshot(page) {
-  return page
-    .evaluate(() => {
-      const o = {};
-      for (const el of document.querySelectorAll('output[id]')) o[el.id] = el.textContent.trim();
-      const f = document.getElementById('failure');
-      o.failure = f && !f.hidden ? f.textContent.trim().replace(/\s+/g, ' ') : null;
-      return o;
-    })
-    .catch((e) => ({ snapshotError: String(e) }));
-}
-
-async function failureText(page) {
-  return page.evaluate(() => {
-    const f = document.getElementById('failure');
-    return f && !f.hidden && f.offsetParent !== null ? f.textContent.trim().replace(/\s+/g, ' ') : null;
-  });
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-/**
- * Poll predicate() (async ok) until it returns a truthy value, which is returned. On timeout
- * throws with `label`, the last value and (with `page`) a snapshot of the readouts. With
- * `page`, also fails at once when the model falls (#failure shown).
- */
-async function waitFor(predicate, timeout = WAIT, { label = 'condition', page, interval = 200 } = {}) {
-  const end = Date.now() + timeout;
-  let last;
-  for (;;) {
-    last = await predicate();
-    if (last) return last;
-    if (page) {
-      const fell = await failureText(page);
-      if (fell) throw new Error(`model fell while waiting for ${label}: ${fell}\n${JSON.stringify(await snapshot(page))}`);
-    }
-    if (Date.now() > end) {
-      const snap = page ? `\npage: ${JSON.stringify(await snapshot(page))}` : '';
-      throw new Error(`timed out after ${timeout} ms waiting for ${label}; last value ${JSON.stringify(last)}${snap}`);
-    }
-    await sleep(interval);
-  }
-}
-
-/** Wait until readout `id` is a number and its last `n` readings (every `interval` ms) agree within `tol`. */
-async function readSettled(page, id, { n = 4, tol = 0.05, interval = 750, timeout = WAIT } = {}) {
-  const seen = [];
-  return waitFor(
-    async () => {
-      const v = await readNumber(page, id);
-      if (!Number.isFinite(v)) {
-        seen.length = 0;
-        return false;
-      }
-      seen.push(v);
-      if (seen.length < n) {
-        await sleep(interval);
-        return false;
-      }
-      const last = seen.slice(-n);
-      const lo = Math.min(...last);
-      const hi = Math.max(...last);
-      if (hi - lo <= tol * Math.max(Math.abs(hi), Math.abs(lo), 1e-9)) return { v: last[n - 1] };
-      await sleep(interval);
-      return false;
-    },
-    timeout,
-    { label: `#${id} to settle`, page, interval: 0 },
-  ).then((r) => r.v);
-}
-
-/** Set a range input the way a user would, firing input and change. */
-async function setSlider(page, id, v) {
-  await page.$eval(
-    `#${id}`,
-    (el, v) => {
-      el.value = String(v);
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-      el.dispatchEvent(new Event('change', { bubbles: true }));
-    },
-    v,
-  );
-  assert.equal(Number(await value(page, id)), v, `#${id} did not take the value ${v}`);
-}
-
-/**
- * Wait for a numeric readout to satisfy ok(v); returns v. With `stage`, #out-stage must read
- * that too (the curvature passes through small values of either sign during warm-up and ramp).
- */
-const waitReadout = (page, id, ok, label, { timeout = WAIT, stage } = {}) =>
-  waitFor(
-    async () => {
-      if (stage && (await text(page, 'out-stage')) !== stage) return false;
-      const v = await readNumber(page, id);
-      return Number.isFinite(v) && ok(v) ? { v } : false;
-    },
-    timeout,
-    { label: `#${id} ${label}`, page, interval: 250 },
-  ).then((r) => r.v);
-
-/** Pixel statistics of a 2-D canvas: size, distinct colours, share not of the commonest colour, hash. */
-function canvasStats(page, id) {
-  return page.$eval(`#${id}`, (c) => {
-    const ctx = c.getContext('2d');
-    if (!ctx || !c.width || !c.height) return { width: c.width, height: c.height, noContext: !ctx };
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    const counts = new Map();
-    let hash = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      const k = ((d[i] << 24) | (d[i + 1] << 16) | (d[i + 2] << 8) | d[i + 3]) >>> 0;
-      counts.set(k, (counts.get(k) || 0) + 1);
-      hash = (Math.imul(hash, 31) + k) | 0;
-    }
-    const total = d.length / 4;
-    const top = Math.max(...counts.values());
-    return { width: c.width, height: c.height, distinct: counts.size, nonBackground: (total - top) / total, hash };
-  });
-}
-
-const EXPECT_NO_FAILURE = async (page) => assert.equal(await failureText(page), null, 'the model fell');
-
-// ---------------------------------------------------------------- tests
+// ---------------------------------------------------------------- the model's controls
 
 test('1. loads under a sub-path without errors, failed requests or off-site requests', { timeout: TEST_TIMEOUT }, async () => {
   const { page, errors, requests, offsite, close } = await loadPage('');
@@ -515,7 +198,7 @@ test('7. preset screenshot and perf readouts', { timeout: TEST_TIMEOUT }, async 
     await EXPECT_NO_FAILURE(page);
     fs.mkdirSync(ARTIFACTS, { recursive: true });
     const file = path.join(ARTIFACTS, 'visualizer.png');
-    await page.screenshot({ path: file, fullPage: true });
+    await page.screenshot({ path: file }); // the window as a laptop shows it: 1366 x 768
     assert.ok(fs.statSync(file).size > 1000, 'screenshot written');
     t.diagnostic(`screenshot: ${path.relative(ROOT, file)} (${JSON.stringify(await snapshot(page))})`);
   });
@@ -618,7 +301,7 @@ async function downloadOf(page, selector) {
 const CSV_HEADER = 'propulsion,bending,lateral_force,lateral_shift,axial_shift,stable,failure,speed,curvature,duty_ratio_fore,duty_ratio_hind';
 
 test('9. figures view: a small grid completes, the heatmap is drawn, exports produce files', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?paused=1', async ({ page, errors }) => {
+  await withPage('?paused=1#figures', async ({ page, errors }) => {
     // A bad axial shift is refused in the page, with a message, before any work.
     await page.fill('#fig-axial-shift', '5');
     await page.click('#fig-run');
@@ -704,6 +387,9 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
     assert.notEqual(force.v, before, '#ctl-lateral-force changed');
     assert.ok(Math.abs(Number(await value(page, 'ctl-propulsion')) - detail.propulsion) <= 5, '#ctl-propulsion took the cell value');
     assert.equal(Number(await value(page, 'ctl-axial-shift')), 1);
+    assert.match(await text(page, 'fig-loaded'), /^Loaded into the model: propulsion \d+ dyn/);
+    assert.equal(await page.isVisible('#fig-watch'), true, 'a way to see the cell walk');
+    assert.equal(await page.evaluate(() => document.body.dataset.screen), 'figures', 'loading a cell keeps the figures on screen');
     console.log(`figures: loaded cell ${JSON.stringify(detail)} -> slider lateral force ${force.v} dyn`);
 
     // Keyboard: arrows move the highlighted cell, the readout follows, Enter loads it.
@@ -717,13 +403,18 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
     await page.keyboard.press('Enter');
     const up = await waitFor(() => page.evaluate(() => window.__figLoad), 5000, { label: 'Enter to load the cell' });
     assert.ok(up['lateral-force'] > detail['lateral-force'], `the cell above has more force: ${up['lateral-force']}`);
+    // "Watch it walk": the Walk and turn screen, with the cell's controls on its sliders.
+    await page.click('#fig-watch');
+    await waitFor(() => page.evaluate(() => document.body.dataset.screen === 'walk'), 5000, { label: 'the walk screen' });
+    assert.equal(await page.isVisible('#view'), true);
+    assert.ok(Math.abs(Number(await value(page, 'ctl-lateral-force')) - up['lateral-force']) <= 5, 'the loaded cell is on the sliders');
 
     assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
   });
 });
 
 test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120_000 }, async () => {
-  await withPage('?paused=1', async ({ page, errors }) => {
+  await withPage('?paused=1#figures', async ({ page, errors }) => {
     const run = await runFigure(page, { kind: 'lateral-force', resolution: 40, axialShift: 1, timeout: 60_000 });
     const m = /^done: 1600 cells in ([\d.]+) s \((\d+) workers\)$/.exec(run.status);
     assert.ok(m, `#fig-status: "${run.status}"`);
@@ -822,39 +513,58 @@ async function dragOnView(page, from, dx, dy) {
 const position = async (page) => (await text(page, 'out-position')).replace(/\u2212/g, '-').replace(/\s*cm$/, '').split(',').map(Number);
 const mode = (page) => text(page, 'out-mode');
 const locked = (page) => page.$eval('#manual-controls', (f) => f.disabled);
+/** The five sliders' values and the turn direction, as shown. */
+const sliders = (page) => page.evaluate(() => ({
+  ...Object.fromEntries([...document.querySelectorAll('.slider input')].map((i) => [i.id, i.type === 'checkbox' ? i.checked : i.value])),
+  right: document.getElementById('turn-right').checked,
+}));
 
 // The controller's configuration colours on white (draw.js PALETTE.normal.tags, tags 1-5).
 const TAG_COLOURS = ['#d55e00', '#0072b2', '#009e73', '#cc79a7', '#e69f00'];
 const GOAL_COLOUR = '#0b7a3e';
 const PUSH_COLOUR = '#d6006f';
 
-test('12a. goal steering: the corner course with the "best" policy is reached, the trace coloured by strategy', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=4', async ({ page }) => {
-    await sleep(500);
+test('12a. goal steering: the corner course with the "best" policy is reached, the trace coloured by strategy, the sliders handed back', { timeout: TEST_TIMEOUT }, async () => {
+  // The test drives the animation clock: between its steps the model stands still, so that what
+  // the sliders show and what the model applies can be compared at one moment.
+  await withPage('?speed=4#steer', async ({ page }) => {
+    await fastForward(page, 2);
     assert.equal(await mode(page), 'manual');
     assert.equal(await colourPixels(page, TAG_COLOURS), 0, 'no controller colours on the trace before a goal');
     assert.equal(await page.isVisible('#steer-status'), false, 'no goal status without a goal');
     await page.selectOption('#steer-course', 'corner');
     await page.selectOption('#steer-policy', 'best');
     assert.equal(await page.isChecked('#steer-adapt'), true, 'the best policy adapts its speed by default');
-    const start = Date.now();
     await page.click('#steer-start');
-    await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: '#out-mode to read "goal"', page });
+    await fastForward(page, 0.5);
+    assert.equal(await mode(page), 'goal');
     assert.equal(await locked(page), true, 'the sliders take no input while the controller steers');
+    assert.match(await text(page, 'out-state'), /^Steering to a goal: \d+ %/);
+
+    // On the Walk and turn screen, the locked sliders say why, with a Stop beside them.
+    await goScreen(page, 'walk');
     assert.equal(await page.isVisible('#manual-note'), true, 'the page says why the sliders are locked');
+    assert.equal(await page.isVisible('#manual-stop'), true, 'Stop is next to the locked sliders');
+    assert.equal(await page.isEnabled('#manual-stop'), true);
+    const note = await page.$eval('#manual-note', (n) => n.getBoundingClientRect().bottom);
+    const first = await page.$eval('#ctl-propulsion', (n) => n.getBoundingClientRect().top);
+    assert.ok(first - note < 150, `Stop is right above the sliders (${first - note} px)`);
+    await goScreen(page, 'steer');
 
     const configs = new Set();
     const progress = [];
-    const announced = await waitFor(async () => {
+    let announced = '';
+    for (let k = 0; k < 120 && !announced; k++) {
+      await fastForward(page, 0.5);
       const c = await text(page, 'steer-config');
       if (c !== '–') configs.add(c);
       const p = await readNumber(page, 'steer-progress');
       if (Number.isFinite(p)) progress.push(p);
       const a = await text(page, 'steer-announce');
-      return /^Goal reached in/.test(a) && a;
-    }, 60_000, { label: 'the corner course to be reached', page, interval: 200 });
-    const wall = (Date.now() - start) / 1000;
-    await EXPECT_NO_FAILURE(page);
+      if (/^Goal reached in/.test(a)) announced = a;
+      assert.equal(await failureText(page), null, 'the model fell');
+    }
+    assert.ok(announced, `the corner course was reached: ${JSON.stringify(await snapshot(page))}`);
     assert.equal(await page.getAttribute('#steer-announce', 'role'), 'status');
     assert.equal(await text(page, 'steer-progress'), '100 %');
     assert.ok(progress.length >= 3 && progress[0] < 50, `progress seen: ${progress.join(', ')}`);
@@ -868,19 +578,72 @@ test('12a. goal steering: the corner course with the "best" policy is reached, t
     const coloured = await colourPixels(page, TAG_COLOURS);
     assert.ok(coloured > 100, `only ${coloured} trace pixels in controller colours`);
 
-    await page.click('#steer-stop');
-    await waitFor(async () => (await mode(page)) === 'manual', 5000, { label: '#out-mode back to "manual"', page });
-    assert.equal(await locked(page), false, 'Stop hands the sliders back');
-    console.log(`goal: corner with "best" in ${time} s simulated (${wall.toFixed(1)} s wall at 4x), strategies ${[...configs].join(' / ')}; ${announced}`);
-  });
+    // Reached: manual control again by itself, the sliders free and showing the controls in use.
+    assert.equal(await mode(page), 'manual', 'the goal hands back once reached');
+    assert.equal(await locked(page), false, 'the sliders are handed back');
+    assert.equal(await page.isDisabled('#steer-stop'), true, 'nothing to stop once reached');
+    assert.match(announced, /The sliders are yours again\.$/);
+    const handed = await sliders(page);
+    // What the model applies now, as a ghost started here takes it (Simulation.readout().applied).
+    await page.click('#st-ghost');
+    await page.click('#ghost-start');
+    const applied = await page.$$eval('#ghost-controls input', (is) => Object.fromEntries(is.map((i) => [i.id.replace('ghost-', ''), Number(i.value)])));
+    await page.click('#ghost-remove');
+    await page.click('#st-goal');
+    const steps = await page.$$eval('.slider input[type="range"]', (is) => Object.fromEntries(is.map((i) => [i.id.replace('ctl-', ''), Number(i.step)])));
+    for (const [name, v] of Object.entries(applied)) {
+      const turning = ['bending', 'lateral-force', 'lateral-shift'].includes(name);
+      const sign = turning ? (handed.right ? -1 : 1) * (handed[`ctl-${name}-against`] ? -1 : 1) : 1;
+      const slider = sign * Number(handed[`ctl-${name}`]);
+      assert.ok(Math.abs(slider - v) <= steps[name] / 2 + 1e-9, `the ${name} slider (${slider}) shows the control in use (${v})`);
+    }
+    await fastForward(page, 2);
+    assert.deepEqual(await sliders(page), handed, 'and keep them: nothing takes them back');
+    assert.match(await text(page, 'out-state'), /^Walking \(goal reached in/);
+    await EXPECT_NO_FAILURE(page);
+    console.log(`goal: corner with "best" in ${time} s simulated, strategies ${[...configs].join(' / ')}; handed back ${JSON.stringify(applied)}; ${announced}`);
+  }, { clock: true });
 });
 
-test('12b. a click on the view places a point target there, and the model goes to it', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=4&paused=1', async ({ page }) => {
+test('12a2. Stop and Reset during a goal return to manual control', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=4#steer', async ({ page }) => {
+    await fastForward(page, 2);
+    await page.selectOption('#steer-course', 'circle');
+    await page.click('#steer-start');
+    await fastForward(page, 2);
+    assert.equal(await mode(page), 'goal');
+    // Reset: manual control from the start, not the goal again.
+    await page.click('#reset');
+    await fastForward(page, 0.3);
+    assert.equal(await mode(page), 'manual', 'Reset during a goal: manual control');
+    assert.equal(await locked(page), false);
+    assert.ok((await readNumber(page, 'out-time')) < 1, 'the model started again');
+    assert.equal(await colourPixels(page, [GOAL_COLOUR]), 0, 'no course drawn after the reset');
+    assert.equal(await page.isDisabled('#steer-stop'), true);
+    // Stop: manual control from here.
+    await page.click('#steer-start');
+    await fastForward(page, 3);
+    assert.equal(await mode(page), 'goal');
+    await page.click('#steer-stop');
+    await fastForward(page, 0.3);
+    assert.equal(await mode(page), 'manual', 'Stop: manual control');
+    assert.equal(await locked(page), false, 'Stop hands the sliders back');
+    assert.ok((await readNumber(page, 'out-time')) > 3, 'Stop does not reset');
+  }, { clock: true });
+});
+
+test('12b. with the goal tool, a click on the view places a point target there, and the model goes to it; without it, a click does nothing', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=4&paused=1#steer', async ({ page }) => {
     const v = await viewBox(page);
     // 10 cm ahead and 6 cm to the left of the COM, which the paused view keeps at its centre.
     const at = { x: v.cx + 10 * v.perCm, y: v.cy - 6 * v.perCm };
     const mirror = { x: v.cx - 10 * v.perCm, y: v.cy + 6 * v.perCm };
+    await page.mouse.click(at.x, at.y);
+    await sleep(300);
+    assert.equal(await mode(page), 'manual', 'a click without the goal tool is no goal');
+    await page.click('#goal-tool');
+    assert.equal(await page.getAttribute('#goal-tool', 'aria-pressed'), 'true');
+    assert.equal(await page.isVisible('#tool-chip'), true, 'the view says which tool is on');
     await page.mouse.click(at.x, at.y);
     await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: '#out-mode to read "goal" after a click', page });
     assert.equal(await value(page, 'steer-course'), 'point', 'a click chooses the point course');
@@ -897,18 +660,27 @@ test('12b. a click on the view places a point target there, and the model goes t
     const [x1, y1] = await position(page);
     const moved = Math.hypot(x1 - x0, y1 - y0);
     assert.ok(y1 - y0 > 1.5 && x1 - x0 > 4, `the model went ahead and to the left: (${x0}, ${y0}) -> (${x1}, ${y1})`);
+    await page.click('#tool-done');
+    assert.equal(await page.getAttribute('#goal-tool', 'aria-pressed'), 'false', 'Done turns the tool off');
     console.log(`goal: point target by click reached after ${await text(page, 'steer-time')}, moved ${moved.toFixed(1)} cm`);
   });
 });
 
-test('12c. a drag on the view pushes the body; a very strong push makes it fall', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=1', async ({ page }) => {
+test('12c. with the push tool, a drag on the view pushes the body; a very strong push makes it fall', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?speed=1#steer', async ({ page }) => {
     // Time and position from one readout (they are written together), x along the walk.
     const snap = () => page.evaluate(() => {
       const n = (id) => parseFloat(document.getElementById(id).textContent.replace(/\u2212/g, '-'));
       return { t: n('out-time'), x: n('out-position') };
     });
+    await page.click('#st-push');
     await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+    const view = await viewBox(page);
+    // Without the tool, a drag is nothing.
+    await dragOnView(page, { x: view.cx + 2 * view.perCm, y: view.cy + 3 * view.perCm }, -5 * view.perCm, 0);
+    assert.equal(await text(page, 'push-status'), '', 'a drag without the push tool is no push');
+    await page.click('#push-tool');
+    assert.equal(await page.getAttribute('#push-tool', 'aria-pressed'), 'true');
     // The walk's own speed, from two positions a second apart: a push is measured against it.
     const s0 = await snap();
     await sleep(1000);
@@ -921,7 +693,6 @@ test('12c. a drag on the view pushes the body; a very strong push makes it fall'
     assert.ok(Math.abs(drift) < 0.4, `unpushed, the walk keeps its pace (${drift.toFixed(2)} cm off)`);
 
     // A 5-cm drag to the left of the screen: 125 g·cm/s backward, against the walk.
-    const view = await viewBox(page);
     await dragOnView(page, { x: view.cx + 2 * view.perCm, y: view.cy + 3 * view.perCm }, -5 * view.perCm, 0);
     const s3 = await snap();
     const pushed = await text(page, 'push-status');
@@ -952,18 +723,20 @@ test('12c. a drag on the view pushes the body; a very strong push makes it fall'
     assert.equal(await text(page, 'push-status'), outcome, 'Escape cancels the push');
 
     // From the view's lower left corner to the window's upper right: more than the limit.
-    await dragOnView(page, { x: view.x + 5, y: view.y + view.h - 5 }, 1275 - view.x, -(view.y + view.h - 10));
+    const width = page.viewportSize().width;
+    await dragOnView(page, { x: view.x + 5, y: view.y + view.h - 5 }, width - 5 - view.x, -(view.y + view.h - 10));
     const hard = await text(page, 'push-status');
     assert.match(hard, /^Push of 1000 g·cm\/s \(the limit\)/, `a drag far beyond the limit is capped: ${hard}`);
     const fell = await waitFor(() => failureText(page), 10_000, { label: 'a fall after the strong push' });
-    assert.match(fell, /The model fell at t = /);
+    assert.match(fell, /Fell at t = [\d.]+ s: the body/);
     await waitFor(async () => /the model fell/.test(await text(page, 'push-status')), 5000, { label: 'the push status to report the fall' });
     console.log(`push: ${hard.replace(/, at t.*/, '')} -> ${fell}`);
   });
 });
 
 test('12d. a ghost forks the model, runs beside it with its own controls or policy, and goes', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=4', async ({ page }) => {
+  await withPage('?speed=4#steer', async ({ page }) => {
+    await page.click('#st-ghost');
     assert.equal(await text(page, 'ghost-status'), 'none');
     assert.equal(await page.isDisabled('#ghost-remove'), true, 'nothing to remove yet');
     await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
@@ -994,10 +767,12 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     assert.equal(await page.isDisabled('#ghost-remove'), true);
 
     // During a goal: the ghost runs the same course with another policy.
+    await page.click('#st-goal');
     await page.selectOption('#steer-course', 'corner');
     await page.selectOption('#steer-policy', 'fixed:lateral-force');
     await page.click('#steer-start');
     await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: 'the goal to start', page });
+    await page.click('#st-ghost');
     assert.equal(await page.isDisabled('#ghost-policy'), false, 'a policy for the ghost is offered during a goal');
     await page.selectOption('#ghost-policy', 'best');
     await page.click('#ghost-start');
@@ -1014,7 +789,8 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
 });
 
 test('12e. a schedule runs from a reset and its steps apply at their times', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=4', async ({ page }) => {
+  await withPage('?speed=4#steer', async ({ page }) => {
+    await page.click('#st-seq');
     // Errors are shown, and nothing is reset or started.
     await page.fill('#seq-json', '{"steps": [');
     await page.click('#seq-run');
@@ -1076,7 +852,6 @@ async function turningState(page, name) {
     slider: Number(await value(page, `ctl-${name}`)),
     text: await text(page, `ctl-${name}-value`),
     against: await page.isChecked(`#ctl-${name}-against`),
-    url: new URL(page.url()).searchParams.get(name),
   };
 }
 
@@ -1098,12 +873,16 @@ test('11a. "against the turn" sends a negative lateral shift while lateral force
     assert.equal(await box.isChecked(), true, 'Space checked the box');
     assert.equal(await page.isChecked('#turn-left'), true, 'the turn direction stays left');
     const shift = await turningState(page, 'lateral-shift');
-    assert.deepEqual([shift.slider, shift.text, shift.url], [0.4, '0.40 cm right (against the turn)', '-0.4']);
     const force = await turningState(page, 'lateral-force');
-    assert.deepEqual([force.text, force.against, force.url], ['50 dyn left', false, '50']);
+    // The link, from Copy link (the address is not rewritten on every change).
+    const before = page.url();
+    link = new URL(await copyLink(page)).search;
+    assert.notEqual(page.url(), before, 'Copy link wrote the address');
+    const q = new URLSearchParams(link);
+    assert.deepEqual([shift.slider, shift.text, q.get('lateral-shift')], [0.4, '0.40 cm right (against the turn)', '-0.4']);
+    assert.deepEqual([force.text, force.against, q.get('lateral-force')], ['50 dyn left', false, '50']);
     const against = await waitReadout(page, 'out-curvature', (v) => v < -0.015, 'to be < -0.015 (the shift against the force)', STEERING);
     console.log(`antagonistic: lateral force 50 dyn left with lateral shift 0.4 cm left: ${along} /cm; against, to the right: ${against} /cm`);
-    link = new URL(page.url()).search;
   });
   // The shared link: the same signed values, the same turn direction and boxes.
   await withPage(`${link}&paused=1`, async ({ page }) => {
@@ -1124,13 +903,13 @@ test('11a. "against the turn" sends a negative lateral shift while lateral force
     assert.equal((await turningState(page, 'bending')).against, false, 'a zero is never against');
     // Turning the other way mirrors everything: each control keeps its side relative to the turn.
     await page.check('#turn-left');
-    const url = new URL(page.url()).searchParams;
+    const url = new URL(await copyLink(page)).searchParams;
     assert.deepEqual([url.get('lateral-force'), url.get('lateral-shift')], ['100', '-0.3']);
   });
 });
 
 test('11b. figures view: lateral force against lateral shift, 10 x 10, signed curvature on a diverging scale', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?paused=1', async ({ page, errors }) => {
+  await withPage('?paused=1#figures', async ({ page, errors }) => {
     const kind = 'lateral-force-vs-lateral-shift';
     assert.match(await page.$eval(`#fig-kind option[value="${kind}"]`, (o) => o.textContent), /against lateral shift \(opposed signs\)/);
     await page.selectOption('#fig-kind', kind);
@@ -1192,7 +971,7 @@ test('11b. figures view: lateral force against lateral shift, 10 x 10, signed cu
     });
     assert.equal(await page.isChecked('#turn-left'), true, 'lateral force > 0 comes first: a left turn');
     assert.match(await text(page, 'ctl-lateral-shift-value'), /cm right \(against the turn\)$/);
-    const url = new URL(page.url()).searchParams;
+    const url = new URL(await copyLink(page)).searchParams;
     assert.ok(Number(url.get('lateral-shift')) < 0 && Number(url.get('lateral-force')) > 0, `link ${page.url()}`);
     console.log(`antagonistic figure: loaded ${JSON.stringify(detail)}; hover "${hover}"`);
     assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
@@ -1200,13 +979,19 @@ test('11b. figures view: lateral force against lateral shift, 10 x 10, signed cu
 });
 
 test('12f. goal, push, ghost and sequence controls are labelled and work from the keyboard', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=2', async ({ page }) => {
+  await withPage('?speed=2#steer', async ({ page }) => {
     const unlabelled = await page.$$eval('.steer, .push, .ghost, .sequence', (boxes) => boxes.flatMap((b) => [...b.querySelectorAll('input, select, textarea, button, output, progress')]
       .filter((el) => (el.tagName === 'BUTTON' ? !el.textContent.trim() : !(el.labels?.length || el.getAttribute('aria-labelledby') || el.getAttribute('aria-label'))))
       .map((el) => el.id || el.outerHTML.slice(0, 60))));
     assert.deepEqual(unlabelled, [], 'every control and readout has a label');
     await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
 
+    // The steering tools are tabs: the arrow keys move between them.
+    await page.focus('#st-goal');
+    await page.keyboard.press('ArrowRight');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'st-push', 'ArrowRight moves to the Push tab');
+    assert.equal(await page.isVisible('#box-push'), true, 'and shows its panel');
+    assert.equal(await page.isVisible('#box-goal'), false);
     await page.focus('#push-left');
     await page.keyboard.press('Enter');
     assert.match(await text(page, 'push-status'), /^Push of 100 g·cm\/s, Δv 4\.0 cm\/s to the left, at t = /);
@@ -1215,6 +1000,9 @@ test('12f. goal, push, ghost and sequence controls are labelled and work from th
     assert.match(await text(page, 'push-status'), /^Push of 100 g·cm\/s, Δv 4\.0 cm\/s to the right, at t = /);
 
     // The point course from the keyboard: a point ahead and to the right, typed in.
+    await page.focus('#st-push');
+    await page.keyboard.press('ArrowLeft');
+    assert.equal(await page.isVisible('#box-goal'), true, 'ArrowLeft back to the Goal tab');
     await page.focus('#steer-course');
     await page.selectOption('#steer-course', 'point');
     assert.equal(await page.isVisible('#steer-ahead'), true, 'the point course asks where');

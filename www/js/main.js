@@ -1,30 +1,26 @@
-// Wiring: controls -> model -> state -> drawing. Each concern lives in its own module.
+// The page: screens (Walk and turn, Steer, Figures, Tour) around one play area, the header's
+// projector mode, Copy link, Reset all and help, the link's settings, and the embed mode.
+// Each concern lives in its own module; this one only wires them together.
+// Data flows controls -> model -> state -> drawing (see js/play/play-area.js).
 
 import init, {
   Simulation, controlTable, presets as presetList, frameLayout, checkControl,
   courses, policies, configurations, exampleSchedules, pushLimit,
 } from '../pkg/quadturn.js';
-import { StateViews, namedControls as named } from './play/state.js';
-import { Loop } from './play/loop.js';
-import { Renderer } from './play/draw.js';
-import { Footfalls } from './play/footfall.js';
-import { ControlPanel, bindShortcuts } from './controls/controls.js';
-import { showReadout, showTimings } from './play/readouts.js';
-import { readUrl, writeUrl } from './controls/url.js';
+import { namedControls } from './play/state.js';
+import { PlayArea } from './play/play-area.js';
+import { readUrl, linkFor, CONTROL_NAMES } from './controls/url.js';
+import { bindShortcuts } from './controls/shortcuts.js';
 import { SteerPanel } from './steering/steer.js';
 import { Pusher, PUSH_PER_CM, BUTTON_PUSH } from './steering/push.js';
-import { bindGestures } from './play/gestures.js';
 import { Ghost } from './steering/ghost.js';
 import { SequencePanel } from './steering/sequence.js';
+import { Tour } from './tour/tour.js';
+import { bindTabs } from './tabs.js';
 
 const $ = (id) => document.getElementById(id);
-const TURNING = ['bending', 'lateral-force', 'lateral-shift'];
-
-function message(id, text) {
-  const el = $(id);
-  el.textContent = text;
-  el.hidden = !text;
-}
+const SCREENS = ['walk', 'steer', 'figures', 'tour'];
+const AXIAL_DEFAULT = 1; // cm: the page starts in the regime where slow walking is stable
 
 async function main() {
   const wasm = await init();
@@ -32,275 +28,213 @@ async function main() {
   const layout = frameLayout();
   const presets = presetList();
   const defaults = Object.fromEntries(rows.map((r) => [r.name, r.default]));
-  const axialDefault = 1; // the page starts in the regime where slow walking is stable
-  defaults['axial-shift'] = axialDefault;
+  defaults['axial-shift'] = AXIAL_DEFAULT;
 
-  // The URL's parameters, each checked by the model's own validation.
+  // The link's settings, each checked by the model's own validation; read once.
   const url = readUrl(location.search, (name, value) => checkControl(name, value));
-  message('url-message', url.errors.length
-    ? `Ignored in the link (defaults used instead): ${url.errors.join('; ')}.`
-    : '');
+  const embed = url.embed;
+  document.documentElement.classList.toggle('embed', embed);
   const start = { ...defaults, ...url.controls };
 
-  const sim = new Simulation(start);
-  const views = new StateViews(wasm.memory, layout);
-  const renderer = new Renderer($('view'), layout);
-  const footfalls = new Footfalls($('footfall'));
-  let fallenShown = false;
-  let drag = null; // the push being dragged on the canvas, for drawing its arrow
-
-  const pose = () => {
-    const f = views.frame(sim);
-    return { t: f[layout.t], x: f[layout.x], y: f[layout.y], yaw: f[layout.yaw] };
-  };
-
-  const panel = new ControlPanel(rows, {
-    onChange(controls) {
-      renderer.set({ propulsion: controls.propulsion });
-      for (const [name, value] of Object.entries(controls)) sim.setControl(name, value);
-      writeUrl(controls, defaults, loop.speed);
-      steer.setCruiseDefault(controls.propulsion);
-      $('preset').value = '';
-      $('preset-description').textContent = '';
+  let steer;
+  let sequence;
+  let ghost;
+  let pusher;
+  const play = new PlayArea($('play-area'), {
+    Simulation,
+    memory: wasm.memory,
+    layout,
+    rows,
+    start,
+    shown: embed ? url.shown ?? CONTROL_NAMES : CONTROL_NAMES,
+    presets: embed ? null : presets,
+    footfall: !embed,
+    hooks: {
+      scene: () => ({ ghost: ghost.scene(), course: steer.coursePath }),
+      advance: (s) => ghost.advance(s),
+      step: () => ghost.step(),
+      readout(r) {
+        steer.update();
+        sequence.update();
+        ghost.update();
+        pusher.update(r);
+      },
+      state: (r) => steer.state(r) ?? sequence.stateText(r),
+      reset() {
+        steer.beforeReset();
+        sequence.stop();
+      },
+      stop() {
+        steer.stop();
+        sequence.stop();
+      },
+      changed: (c) => steer.setCruiseDefault(c.propulsion),
+      tap: (p) => steer.placePoint(p.x, p.y),
+      pushDrag(g, perCm) {
+        const j = pusher.fromDrag(g, perCm);
+        return `${j.size.toFixed(0)} g·cm/s${j.capped ? ' (limit)' : ''}`;
+      },
+      pushDrop: (g, perCm) => pusher.apply(pusher.fromDrag(g, perCm)),
+      toolChanged(tool) {
+        $('goal-tool').setAttribute('aria-pressed', String(tool === 'goal'));
+        $('push-tool').setAttribute('aria-pressed', String(tool === 'push'));
+      },
     },
   });
-  panel.set(start);
-  renderer.set({ propulsion: start.propulsion });
+  const sim = () => play.sim;
+  const handBack = (on) => { if (!on) play.handBack(); };
 
-  // While a goal or a schedule drives the model, the sliders show what it applies and take no
-  // input: a slider moved by hand would fight the controller, and the person would not see
-  // which of the two was steering. One disabled fieldset holds them all, so the controls keep
-  // their own disabled states for when it is enabled again.
-  let locked = false;
-  function lock(on) {
-    if (on === locked) return;
-    locked = on;
-    $('manual-controls').disabled = on;
-    $('manual-note').hidden = !on;
-  }
-
-  /** Manual control again: the sliders take the model's targets (the controller's last controls). */
-  function handBack() {
-    lock(false);
-    const c = named(sim.readout().target);
-    panel.set(c);
-    renderer.set({ propulsion: c.propulsion });
-    writeUrl(panel.values(), defaults, loop.speed);
-  }
-
-  const steer = new SteerPanel({
+  steer = new SteerPanel($('box-goal'), {
     courses: courses(),
     policies: policies(),
     configurations: configurations(),
-    getSim: () => sim,
-    pose,
-    propulsion: () => panel.values().propulsion,
-    contrast: () => renderer.options.contrast,
+    getSim: sim,
+    pose: () => play.pose(),
+    propulsion: () => play.values().propulsion,
+    contrast: () => document.documentElement.classList.contains('contrast'),
     onStart: () => sequence.dropped(),
-    onActive: (on) => (on ? lock(true) : handBack()),
+    onActive: handBack,
   });
-  const sequence = new SequencePanel({
+  sequence = new SequencePanel($('box-seq'), {
     examples: exampleSchedules(),
-    getSim: () => sim,
-    restart: resetModel,
-    load: setManual,
-    onStart: () => steer.stop(),
-    onActive: (on) => (on ? lock(true) : handBack()),
+    getSim: sim,
+    restart: () => play.restart(),
+    load: (c) => play.setManual(c),
+    onStart: () => steer.beforeReset(),
+    onActive: handBack,
   });
-  const ghost = new Ghost({
+  ghost = new Ghost($('box-ghost'), {
     memory: wasm.memory,
     layout,
     rows,
     policies: policies(),
-    getSim: () => sim,
+    getSim: sim,
     steer,
-    onChange: () => renderer.resetView(),
+    onChange: () => play.renderer.resetView(),
   });
-  const pusher = new Pusher({
+  pusher = new Pusher({
     limit: pushLimit(),
-    mass: sim.params().body.mass,
-    getSim: () => sim,
-    pose,
+    mass: play.sim.params().body.mass,
+    getSim: sim,
+    pose: () => play.pose(),
     status: $('push-status'),
   });
   $('push-scale').textContent = String(PUSH_PER_CM);
   $('push-limit').textContent = String(pushLimit());
   $('push-button').textContent = String(BUTTON_PUSH);
-
-  /** Reset the model and what the page keeps about its run. */
-  function resetModel() {
-    sim.reset();
-    footfalls.clear();
-    renderer.resetView();
-    fallenShown = false;
-    $('failure').hidden = true;
-  }
-
-  /** Reset, then start again whatever was driving the model (goal or schedule) from its start. */
-  function restart() {
-    sequence.beforeReset();
-    resetModel();
-    steer.afterReset();
-    sequence.afterReset();
-    render();
-  }
-
-  function render() {
-    footfalls.update(sim);
-    const f = views.frame(sim);
-    renderer.draw({ main: { frame: f, trace: views.trace(sim) }, ghost: ghost.scene(), course: steer.coursePath, drag });
-    footfalls.draw(f[layout.t], renderer.options.contrast);
-  }
-
-  const loop = new Loop({
-    advance: (s) => {
-      sim.advance(s);
-      ghost.advance(s);
-    },
-    step: () => {
-      sim.step();
-      ghost.step();
-    },
-    render,
-    onState(playing) {
-      $('play').setAttribute('aria-pressed', String(playing));
-      $('play').textContent = playing ? 'Pause' : 'Play';
-    },
-  });
-  if (url.speed) {
-    loop.setSpeed(url.speed);
-    $('speed').value = String(url.speed);
-  }
-  if (url.paused) loop.setPlaying(false);
-
-  // Transport.
-  $('play').addEventListener('click', () => loop.toggle());
-  $('step').addEventListener('click', () => loop.step());
-  $('reset').addEventListener('click', restart);
-  $('speed').addEventListener('change', (e) => {
-    loop.setSpeed(Number(e.target.value));
-    writeUrl(panel.values(), defaults, loop.speed);
-  });
-  bindShortcuts({ toggle: () => loop.toggle(), step: () => loop.step(), reset: restart });
-
-  // The canvas: a tap sends the animal to that point, a drag pushes it.
-  bindGestures($('view'), {
-    tap(x, y) {
-      const p = renderer.toWorld(x, y);
-      if (p) steer.placePoint(p.x, p.y);
-    },
-    drag(g) {
-      const j = pusher.fromDrag(g, renderer.cssPerCm());
-      drag = { ...g, label: `${j.size.toFixed(0)} g·cm/s${j.capped ? ' (limit)' : ''}` };
-    },
-    drop(g) {
-      drag = null;
-      pusher.apply(pusher.fromDrag(g, renderer.cssPerCm()));
-    },
-    cancel() {
-      drag = null;
-    },
-  });
   $('push-left').addEventListener('click', () => pusher.apply(pusher.sideways(1)));
   $('push-right').addEventListener('click', () => pusher.apply(pusher.sideways(-1)));
 
-  /** Controls chosen from outside the sliders: on the sliders and the model's targets. */
-  function setManual(c) {
-    $('turn-left').checked = true;
-    panel.set(c);
-    renderer.set({ propulsion: c.propulsion });
-    for (const [name, value] of Object.entries(panel.values())) sim.setControl(name, value);
-    writeUrl(panel.values(), defaults, loop.speed);
-    steer.setCruiseDefault(c.propulsion);
-  }
+  // The tools on the view: chosen on purpose, one at a time; pressed again, off.
+  const toggleTool = (tool) => play.setTool(play.tool === tool ? 'none' : tool);
+  $('goal-tool').addEventListener('click', () => toggleTool('goal'));
+  $('push-tool').addEventListener('click', () => toggleTool('push'));
 
-  /** A preset or a figure's cell: manual control from a reset. */
-  function load(c) {
-    steer.stop();
-    sequence.stop();
-    setManual(c);
-    restart();
+  // Screens: the tab bar, and the link's hash (#walk, #steer, #figures, #tour) on arrival.
+  const steerTabs = bindTabs($('steer-tabs'));
+  const screens = bindTabs($('screens'), showScreen, { hide: false });
+  function showScreen(id) {
+    document.body.dataset.screen = id;
+    for (const s of ['steer', 'figures', 'tour']) $(`screen-${s}`).hidden = s !== id;
+    $('play-area').hidden = id === 'figures';
+    $('play-area').setAttribute('aria-labelledby', `tab-${id === 'figures' ? 'walk' : id}`);
+    play.root.querySelector('.pa-controls').hidden = id !== 'walk';
+    if (id !== 'steer') play.setTool('none');
+    play.closeMenus();
   }
-
-  // Presets: each resets the model into one of the paper's regimes.
-  for (const p of presets) $('preset').append(new Option(p.name, p.id));
-  $('preset').addEventListener('change', (e) => {
-    const p = presets.find((x) => x.id === e.target.value);
-    if (!p) return;
-    load(named(p.controls));
-    $('preset-description').textContent = p.description;
-    $('preset').value = p.id;
+  const fromHash = () => {
+    const h = decodeURIComponent(location.hash.slice(1));
+    if (!h) return null;
+    if (SCREENS.includes(h)) return h;
+    play.notice(`The link's screen "#${h}" does not exist; the screens are ${SCREENS.map((s) => `#${s}`).join(', ')}.`);
+    return null;
+  };
+  showScreen('walk');
+  if (!embed) screens.select(fromHash() ?? 'walk');
+  window.addEventListener('hashchange', () => {
+    const h = fromHash();
+    if (h && !embed) screens.select(h);
   });
+  document.addEventListener('quadturn-screen', (e) => screens.select(e.detail, true));
 
-  // Another view (the figures) can load a cell's controls into the live model:
+  // Another view (the figures) loads a cell's controls into the live model:
   // document.dispatchEvent(new CustomEvent('quadturn-load', { detail: signedControls })).
   document.addEventListener('quadturn-load', (e) => {
-    load({ ...defaults, ...e.detail });
-    $('preset').value = '';
-    $('preset-description').textContent = '';
-    if (!loop.playing) loop.setPlaying(true);
-    $('view').scrollIntoView({ block: 'nearest' });
+    play.load({ ...defaults, ...e.detail });
+    if (!play.loop.playing) play.loop.setPlaying(true);
   });
 
-  // Recovering from a fall. Backing off a turn is a manual act: a goal or schedule stops.
-  $('recover-reset').addEventListener('click', restart);
-  $('recover-backoff').addEventListener('click', () => {
-    steer.stop();
-    sequence.stop();
-    const c = panel.values();
-    for (const name of TURNING) c[name] = c[name] / 2;
-    panel.set(c);
-    for (const [name, value] of Object.entries(c)) sim.setControl(name, value);
-    writeUrl(c, defaults, loop.speed);
-    restart();
+  new Tour($('screen-tour'), {
+    presets,
+    show(p) {
+      play.load(namedControls(p.controls));
+      play.setSpeed(1);
+      if (!play.loop.playing) play.loop.setPlaying(true);
+    },
+    add: (p) => play.setManual(namedControls(p.controls)),
   });
 
-  // View options.
-  const options = () => renderer.set({
-    follow: $('follow').checked,
-    forces: $('show-forces').checked,
-    loads: $('show-loads').checked,
-    contrast: $('contrast').checked,
-  });
-  for (const id of ['follow', 'show-forces', 'show-loads']) $(id).addEventListener('change', options);
-  $('contrast').addEventListener('change', () => {
-    document.body.classList.toggle('contrast', $('contrast').checked);
-    options();
+  // Projector mode: the root's class, which sets the sizes (style.css) and the palettes.
+  const projector = (on) => {
+    $('contrast').checked = on;
+    document.documentElement.classList.toggle('contrast', on);
+    play.setContrast(on);
     steer.legend();
-  });
+  };
+  $('contrast').addEventListener('change', () => projector($('contrast').checked));
+
+  // The link is written only here: the settings now, and the screen.
+  let toastTimer = null;
+  const toast = (text) => {
+    $('link-message').textContent = text;
+    clearTimeout(toastTimer);
+    toastTimer = setTimeout(() => { $('link-message').textContent = ''; }, 8000);
+  };
   $('copy-link').addEventListener('click', async () => {
+    const href = linkFor({
+      controls: play.values(), defaults, speed: play.loop.speed, paused: !play.loop.playing,
+      projector: $('contrast').checked, screen: screens.current(),
+    });
+    history.replaceState(null, '', href);
     try {
-      await navigator.clipboard.writeText(location.href);
-      message('url-message', 'Link copied: it opens the page with these settings.');
+      await navigator.clipboard.writeText(href);
+      toast('Link copied: it opens the page with these settings.');
     } catch {
-      message('url-message', `Link to these settings: ${location.href}`);
+      toast(`Link to these settings (in the address bar): ${href}`);
     }
   });
 
-  // Low-rate readouts, the controller's and the ghost's status, and the fall message.
-  setInterval(() => {
-    const r = sim.readout();
-    showReadout(r, pose());
-    lock(r.mode !== 'manual');
-    if (locked) panel.set(named(r.applied));
-    steer.update();
-    sequence.update();
-    ghost.update();
-    pusher.update(r);
-    if (r.failure && !fallenShown) {
-      fallenShown = true;
-      $('failure-text').textContent = `The model fell at t = ${r.failure.time.toFixed(2)} s: ${r.failure.text}. `
-        + 'Reset to try again, or back off the turn.';
-      $('failure').hidden = false;
-    }
-  }, 100);
-  setInterval(() => showTimings(loop.timings()), 1000);
+  // Reset all: every default, and a clean address, so a reload starts fresh too.
+  $('reset-all').addEventListener('click', () => {
+    ghost.clear();
+    sequence.resetForm();
+    steer.resetForm();
+    play.resetAll(defaults);
+    projector(false);
+    steerTabs.select('goal');
+    screens.select('walk');
+    history.replaceState(null, '', location.pathname);
+    toast('Everything is back to its start.');
+  });
+
+  $('help-open').addEventListener('click', () => $('help').showModal());
+  $('help-close').addEventListener('click', () => $('help').close());
+
+  bindShortcuts({ toggle: () => play.loop.toggle(), step: () => play.loop.step(), reset: () => play.reset() });
+
+  // The rest of the link: speed, paused, projector; and what in it was wrong.
+  if (url.speed) play.setSpeed(url.speed);
+  if (url.paused) play.loop.setPlaying(false);
+  if (url.projector) projector(true);
+  if (url.errors.length) play.notice(`Not used from the link (the defaults instead): ${url.errors.join('; ')}.`);
 
   $('noscript-message').hidden = true;
   document.body.dataset.ready = '1';
 }
 
 main().catch((e) => {
-  message('noscript-message', `The model could not start: ${e.message ?? e}`);
+  const el = $('noscript-message');
+  el.textContent = `The model could not start: ${e.message ?? e}`;
+  el.hidden = false;
   console.error(e);
 });

@@ -1,13 +1,27 @@
-// The page's parameters in its URL, named as the CLI flags, so a shared link restores them.
-// A bad value is reported and replaced by the default, never used.
+// The page's parameters in its link, named as the CLI flags, so a shared link restores them.
+// The link is read once, at load; it is written only by "Copy link" (linkFor), so a reload
+// after a lesson does not hand the previous student's settings to the next class.
+// A bad value is reported (the parameter, the value as given, what is valid) and the default
+// used instead: never silently clamped or dropped.
 
 export const CONTROL_NAMES = ['propulsion', 'bending', 'lateral-force', 'lateral-shift', 'axial-shift'];
-const SPEEDS = ['0.1', '0.25', '0.5', '1', '2', '4'];
+export const SPEEDS = ['0.1', '0.25', '0.5', '1', '2', '4'];
+const FLAGS = ['0', '1'];
+
+/** A 0/1 switch from the link: null when absent, an error when it is anything else. */
+function flag(q, name, errors) {
+  if (!q.has(name)) return null;
+  const v = q.get(name);
+  if (FLAGS.includes(v)) return v === '1';
+  errors.push(`${name} = "${v}": valid values are 0 and 1`);
+  return null;
+}
 
 /**
  * @param {string} search location.search
  * @param {(name: string, value: number) => void} check throws with a message if invalid
- * @returns {{controls: object, speed: number|null, paused: boolean, errors: string[]}}
+ * @returns {{controls: object, speed: number|null, paused: boolean|null, projector: boolean|null,
+ *   embed: boolean, shown: string[]|null, errors: string[]}}
  */
 export function readUrl(search, check) {
   const q = new URLSearchParams(search);
@@ -18,10 +32,11 @@ export function readUrl(search, check) {
     const text = q.get(name);
     const value = text.trim() === '' ? NaN : Number(text);
     try {
+      if (Number.isNaN(value)) throw new Error(`${name} = "${text}" is not a number`);
       check(name, value);
       controls[name] = value;
     } catch (e) {
-      errors.push(Number.isNaN(value) ? `${name} = "${text}" is not a number` : String(e.message ?? e));
+      errors.push(String(e.message ?? e));
     }
   }
   let speed = null;
@@ -29,19 +44,38 @@ export function readUrl(search, check) {
     if (SPEEDS.includes(q.get('speed'))) speed = Number(q.get('speed'));
     else errors.push(`speed = "${q.get('speed')}": valid values are ${SPEEDS.join(', ')}`);
   }
-  return { controls, speed, paused: q.get('paused') === '1', errors };
+  const paused = flag(q, 'paused', errors);
+  const projector = flag(q, 'projector', errors);
+  const embed = flag(q, 'embed', errors) === true;
+  // Which sliders an embedded page shows: `controls=bending,propulsion` (empty: none).
+  let shown = null;
+  if (q.has('controls')) {
+    const given = q.get('controls');
+    const names = given.split(',').map((s) => s.trim()).filter(Boolean);
+    const bad = names.filter((n) => !CONTROL_NAMES.includes(n));
+    if (bad.length) errors.push(`controls = "${given}": ${bad.map((b) => `"${b}"`).join(', ')} is not a control; valid names are ${CONTROL_NAMES.join(', ')}`);
+    else shown = names;
+  }
+  return { controls, speed, paused, projector, embed, shown, errors };
 }
 
-/** Write the controls (signed values) and speed into the address bar without reloading. */
-export function writeUrl(controls, defaults, speed) {
-  const q = new URLSearchParams(location.search);
+/**
+ * The link to the page with these settings: the controls that differ from the defaults
+ * (signed), the speed unless 1, paused=1 when paused, projector=1, and the screen as the hash.
+ */
+export function linkFor({ controls, defaults, speed, paused, projector, screen }, href = location.href) {
+  const url = new URL(href);
+  const q = new URLSearchParams();
+  const old = new URLSearchParams(url.search);
+  for (const keep of ['embed', 'controls']) if (old.has(keep)) q.set(keep, old.get(keep));
   for (const name of CONTROL_NAMES) {
     const v = controls[name];
-    if (v === undefined || v === defaults[name]) q.delete(name);
-    else q.set(name, String(+v.toFixed(4)));
+    if (v !== undefined && v !== defaults[name]) q.set(name, String(+v.toFixed(4)));
   }
-  if (speed && speed !== 1) q.set('speed', String(speed)); else q.delete('speed');
-  q.delete('paused');
-  const s = q.toString();
-  history.replaceState(null, '', s ? `?${s}` : location.pathname);
+  if (speed && speed !== 1) q.set('speed', String(speed));
+  if (paused) q.set('paused', '1');
+  if (projector) q.set('projector', '1');
+  url.search = q.toString();
+  url.hash = screen ? `#${screen}` : '';
+  return url.href;
 }

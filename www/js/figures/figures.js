@@ -31,7 +31,7 @@ const state = {
   cursor: null, // the keyboard's cell
 };
 
-const contrast = () => document.body.classList.contains('contrast');
+const contrast = () => document.documentElement.classList.contains('contrast');
 
 function draw() {
   const highlight = state.hover ?? (document.activeElement === heatmap.canvas ? state.cursor : null);
@@ -181,6 +181,8 @@ function load(cell) {
   if (!state.grid || !cell) return;
   const detail = cellControls(state.grid, cell.col, cell.row);
   document.dispatchEvent(new CustomEvent('quadturn-load', { detail }));
+  $('fig-loaded').textContent = `Loaded into the model: ${cellText(state.grid, cell.col, cell.row, state.results[cell.col]?.[cell.row])}`;
+  $('fig-watch').hidden = false;
 }
 
 function download(blob, name) {
@@ -236,7 +238,7 @@ function exportPng() {
   render(ctx, w, h + extra, dpr, { ...view, grid: null, placeholder: '' }); // the background all over
   render(ctx, w, h, dpr, view);
   ctx.font = `${font}px system-ui, sans-serif`;
-  ctx.fillStyle = getComputedStyle(document.body).color;
+  ctx.fillStyle = getComputedStyle(document.documentElement).color;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'top';
   lines.forEach((line, i) => ctx.fillText(line, 12, h + 6 + i * font * 1.35));
@@ -261,6 +263,8 @@ $('fig-form').addEventListener('submit', (e) => {
 $('fig-cancel').addEventListener('click', cancel);
 $('fig-csv').addEventListener('click', exportCsv);
 $('fig-png').addEventListener('click', exportPng);
+// The cell loaded, see it walk: the page switches screens (main.js listens).
+$('fig-watch').addEventListener('click', () => document.dispatchEvent(new CustomEvent('quadturn-screen', { detail: 'walk' })));
 
 // Pointer: hover reads a cell, a click loads it.
 const canvas = heatmap.canvas;
@@ -312,9 +316,9 @@ canvas.addEventListener('blur', () => {
   draw();
 });
 
-// Redraw on resize and when the projector (high-contrast) mode changes the body's class.
+// Redraw on resize and when the projector (high-contrast) mode changes the root's class.
 new ResizeObserver(() => draw()).observe(canvas);
-new MutationObserver(() => draw()).observe(document.body, { attributes: true, attributeFilter: ['class'] });
+new MutationObserver(() => draw()).observe(document.documentElement, { attributes: true, attributeFilter: ['class'] });
 
 showCell(null);
 showCaption();

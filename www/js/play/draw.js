@@ -30,7 +30,7 @@ export const PALETTE = {
     force: '#ff5544', lateral: '#66ff66', pendulum: '#ffb000', shifted: '#00e5ff',
     course: '#d0d0d0', arena: '#8a8a8a', goal: '#66ff66', push: '#b4ff00', ghost: '#c8c8c8',
     tags: ['#ff8c42', '#4db8ff', '#66ff66', '#ffe14d', '#ff5c8a', '#00e5ff', '#ffffff', '#c9a0ff'],
-    line: 1.8, paw: 0.55,
+    line: 2.2, paw: 0.55,
   },
 };
 

@@ -3,15 +3,8 @@
 // in the same loop as the model, so both see the same simulated time.
 
 import { StateViews, namedControls } from '../play/state.js';
+import { CONTROL_WORDS } from '../controls/labels.js';
 
-const $ = (id) => document.getElementById(id);
-const NAMES = {
-  propulsion: 'Propulsion',
-  bending: 'Bending',
-  'lateral-force': 'Lateral force',
-  'lateral-shift': 'Lateral shift',
-  'axial-shift': 'Axial shift',
-};
 
 export class Ghost {
   /**
@@ -19,18 +12,19 @@ export class Ghost {
    *   the live Simulation; steer (the SteerPanel, for the live goal); onChange() when the
    *   ghost appears or goes
    */
-  constructor(o) {
+  constructor(root, o) {
     Object.assign(this, o);
+    this.$ = (id) => root.querySelector(`#${id}`);
     this.sim = null;
     this.views = new StateViews(o.memory, o.layout);
     this.label = '';
     this.inputs = {};
     this.build();
-    $('ghost-policy').append(new Option('Same as the model (keep its course)', ''));
-    for (const p of this.policies) $('ghost-policy').append(new Option(p.name, p.id));
-    $('ghost-start').addEventListener('click', () => this.start());
-    $('ghost-remove').addEventListener('click', () => this.remove());
-    $('ghost-form').addEventListener('submit', (e) => {
+    this.$('ghost-policy').append(new Option('Same as the model (keep its course)', ''));
+    for (const p of this.policies) this.$('ghost-policy').append(new Option(p.name, p.id));
+    this.$('ghost-start').addEventListener('click', () => this.start());
+    this.$('ghost-remove').addEventListener('click', () => this.remove());
+    this.$('ghost-form').addEventListener('submit', (e) => {
       e.preventDefault();
       this.apply();
     });
@@ -40,14 +34,14 @@ export class Ghost {
 
   /** One number field per control, with the model's ranges (signed: negative turns right). */
   build() {
-    const box = $('ghost-controls');
+    const box = this.$('ghost-controls');
     for (const row of this.rows) {
       const id = `ghost-${row.name}`;
       const field = document.createElement('div');
       field.className = 'field';
       const label = document.createElement('label');
       label.htmlFor = id;
-      label.textContent = `${NAMES[row.name] ?? row.name} (${row.unit})`;
+      label.textContent = `${CONTROL_WORDS[row.name]?.name ?? row.name} (${row.unit})`;
       const input = document.createElement('input');
       const edge = row.max_exclusive ? row.step : 0;
       Object.assign(input, {
@@ -62,15 +56,15 @@ export class Ghost {
 
   /** The policy choice only means something while the model follows a goal. */
   showGoalChoice(goal) {
-    $('ghost-policy').disabled = !goal;
-    $('ghost-policy-field').classList.toggle('inactive', !goal);
+    this.$('ghost-policy').disabled = !goal;
+    this.$('ghost-policy-field').classList.toggle('inactive', !goal);
   }
 
   start() {
     this.remove();
     const main = this.getSim();
     const spec = this.steer.spec;
-    const policy = spec ? $('ghost-policy').value : '';
+    const policy = spec ? this.$('ghost-policy').value : '';
     this.message('');
     try {
       if (policy && spec.course !== 'point') {
@@ -122,6 +116,13 @@ export class Ghost {
     this.show();
   }
 
+  /** No ghost, and its policy back to the model's (Reset all). */
+  clear() {
+    this.remove();
+    this.$('ghost-policy').value = '';
+    this.message('');
+  }
+
   advance(seconds) {
     if (this.sim) this.sim.advance(seconds);
   }
@@ -137,8 +138,8 @@ export class Ghost {
   }
 
   message(text) {
-    $('ghost-message').textContent = text;
-    $('ghost-message').hidden = !text;
+    this.$('ghost-message').textContent = text;
+    this.$('ghost-message').hidden = !text;
   }
 
   /** The ghost's own readouts (a few times a second). */
@@ -150,7 +151,7 @@ export class Ghost {
     // While its controller drives it, the ghost's fields would only fight it.
     const driven = Boolean(s);
     for (const input of Object.values(this.inputs)) input.disabled = driven;
-    $('ghost-apply').disabled = driven;
+    this.$('ghost-apply').disabled = driven;
     // A value that rounds to zero reads 0, not -0.000.
     const num = (x, d, unit) => (x === null || x === undefined ? '–' : `${(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x).toFixed(d)} ${unit}`);
     let text = `running: t = ${r.t.toFixed(2)} s, speed ${num(r.speed, 2, 'cm/s')}, curvature ${num(r.curvature, 3, '/cm')}`;
@@ -163,15 +164,15 @@ export class Ghost {
   }
 
   status(text) {
-    const el = $('ghost-status');
+    const el = this.$('ghost-status');
     if (el.textContent !== text) el.textContent = text;
   }
 
   show() {
     const on = Boolean(this.sim);
-    $('ghost-remove').disabled = !on;
-    $('ghost-form').hidden = !on;
-    $('ghost-start').textContent = on ? 'Start a new ghost here' : 'Start ghost here';
+    this.$('ghost-remove').disabled = !on;
+    this.$('ghost-form').hidden = !on;
+    this.$('ghost-start').textContent = on ? 'Start a new ghost here' : 'Start ghost here';
     if (!on) this.status('none');
   }
 }

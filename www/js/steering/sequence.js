@@ -4,8 +4,6 @@
 
 import { namedControls } from '../play/state.js';
 
-const $ = (id) => document.getElementById(id);
-
 function setText(set) {
   return Object.entries(set ?? {}).map(([k, v]) => `${k} ${v}`).join(', ');
 }
@@ -16,42 +14,43 @@ export class SequencePanel {
    *   goal); load(controls) sets the sliders and the model's targets (names as the sliders');
    *   onStart() before a schedule is set (to stop a goal); onActive(bool)
    */
-  constructor(o) {
+  constructor(root, o) {
     Object.assign(this, o);
+    this.$ = (id) => root.querySelector(`#${id}`);
     this.schedule = null; // the schedule running, as parsed
     this.shown = 0; // applied steps already listed
-    for (const x of this.examples) $('seq-example').append(new Option(x.name, x.id));
-    $('seq-example').addEventListener('change', () => this.pick());
-    $('seq-form').addEventListener('submit', (e) => {
+    for (const x of this.examples) this.$('seq-example').append(new Option(x.name, x.id));
+    this.$('seq-example').addEventListener('change', () => this.pick());
+    this.$('seq-form').addEventListener('submit', (e) => {
       e.preventDefault();
       this.run();
     });
-    $('seq-stop').addEventListener('click', () => this.stop());
+    this.$('seq-stop').addEventListener('click', () => this.stop());
     this.pick();
     this.state('none');
   }
 
   pick() {
-    const x = this.examples.find((e) => e.id === $('seq-example').value);
+    const x = this.examples.find((e) => e.id === this.$('seq-example').value);
     if (!x) return;
-    $('seq-description').textContent = x.description;
-    $('seq-json').value = JSON.stringify(x.schedule, null, 2);
+    this.$('seq-description').textContent = x.description;
+    this.$('seq-json').value = JSON.stringify(x.schedule, null, 2);
     const c = x.start;
-    $('seq-start-text').textContent = `propulsion ${c.propulsion} dyn, axial shift ${c.axial_shift} cm`
+    this.$('seq-start-text').textContent = `propulsion ${c.propulsion} dyn, axial shift ${c.axial_shift} cm`
       + (c.bending || c.lateral_force || c.lateral_shift ? ', with a turn' : ', straight');
     this.error('');
   }
 
   /** The example's starting controls, under the sliders' names. */
   startControls() {
-    return namedControls(this.examples.find((e) => e.id === $('seq-example').value).start);
+    return namedControls(this.examples.find((e) => e.id === this.$('seq-example').value).start);
   }
 
   /** Parse the text, check it on a throwaway copy of the model, then reset and run it. */
   run() {
     let schedule;
     try {
-      schedule = JSON.parse($('seq-json').value);
+      schedule = JSON.parse(this.$('seq-json').value);
     } catch (e) {
       this.error(`The schedule is not valid JSON: ${e.message}`);
       return;
@@ -67,9 +66,8 @@ export class SequencePanel {
     }
     this.onStart();
     // An example's description is of a run from its own start (e.g. walking fast first).
-    if ($('seq-use-start').checked) this.load(this.startControls());
+    if (this.$('seq-use-start').checked) this.load(this.startControls());
     this.restart();
-    this.from = namedControls(this.getSim().params().controls);
     this.getSim().setSchedule(schedule);
     this.afterSet(schedule);
     this.onActive(true);
@@ -78,23 +76,10 @@ export class SequencePanel {
   afterSet(schedule) {
     this.schedule = schedule;
     this.shown = 0;
-    $('seq-applied').replaceChildren();
-    $('seq-stop').disabled = false;
+    this.$('seq-applied').replaceChildren();
+    this.$('seq-stop').disabled = false;
     this.error('');
     this.state(`running: 0 of ${schedule.steps.length} steps applied`);
-  }
-
-  /** Before a reset of the model: back to the controls the schedule started from (a reset
-   * starts from the model's targets, which the schedule has been moving). */
-  beforeReset() {
-    if (this.schedule) this.getSim().setControls(this.from);
-  }
-
-  /** After a reset of the model: the same schedule again from its start. */
-  afterReset() {
-    if (!this.schedule) return;
-    this.getSim().setSchedule(this.schedule);
-    this.afterSet(this.schedule);
   }
 
   stop() {
@@ -102,6 +87,16 @@ export class SequencePanel {
     this.getSim().clearSchedule();
     this.ended('stopped');
     this.onActive(false);
+  }
+
+  /** Stopped, the first example picked again, nothing listed (Reset all). */
+  resetForm() {
+    this.stop();
+    this.$('seq-example').value = this.examples[0]?.id ?? '';
+    this.$('seq-use-start').checked = true;
+    this.pick();
+    this.$('seq-applied').replaceChildren();
+    this.state('none');
   }
 
   /** The model has dropped the schedule for a goal: forget it here too. */
@@ -113,17 +108,23 @@ export class SequencePanel {
     const n = this.schedule.steps.length;
     this.state(`${why}: ${this.shown} of ${n} steps applied`);
     this.schedule = null;
-    $('seq-stop').disabled = true;
+    this.$('seq-stop').disabled = true;
   }
 
   error(text) {
-    $('seq-error').textContent = text;
-    $('seq-error').hidden = !text;
+    this.$('seq-error').textContent = text;
+    this.$('seq-error').hidden = !text;
   }
 
   state(text) {
-    const el = $('seq-status');
+    const el = this.$('seq-status');
     if (el.textContent !== text) el.textContent = text;
+  }
+
+  /** The state shown on the view while a schedule runs. */
+  stateText(r) {
+    if (!this.schedule || r.failure) return null;
+    return `Following a sequence: ${this.shown} of ${this.schedule.steps.length} steps`;
   }
 
   /** List the steps applied since the last look (a few times a second). */
@@ -131,7 +132,7 @@ export class SequencePanel {
     if (!this.schedule) return;
     const s = this.getSim().scheduleStatus();
     if (!s) return;
-    const list = $('seq-applied');
+    const list = this.$('seq-applied');
     for (const a of s.applied.slice(this.shown)) {
       const li = document.createElement('li');
       const step = this.schedule.steps[a.index];

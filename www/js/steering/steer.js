@@ -1,27 +1,15 @@
 // Goal steering: the page side of the model's controller. Choose a course and a policy and
-// start it (or click the view for a point target); while it runs, show its course, what the
-// controller is using now and how well it follows, and announce the end. The controller
-// itself is the model's (Simulation.setGoal); this module only asks and shows.
+// start it (or, with the goal tool, tap the view for a point target); while it runs, show its
+// course, what the controller is using now and how well it follows; when it ends, announce it
+// and hand the sliders back with the controls in use. The controller itself is the model's
+// (Simulation.setGoal); this module only asks and shows. It looks things up in its own root.
 
 import { tagColour } from '../play/draw.js';
-
-const $ = (id) => document.getElementById(id);
-const MINUS = '\u2212';
-
-function fmt(x, digits, unit = '') {
-  if (x === null || x === undefined || !Number.isFinite(x)) return '–';
-  const s = x.toFixed(digits);
-  return `${s.startsWith('-') ? MINUS + s.slice(1) : s}${unit ? ' ' + unit : ''}`;
-}
-
-function set(id, text) {
-  const el = $(id);
-  if (el.textContent !== text) el.textContent = text;
-}
+import { fmt } from '../play/measures.js';
 
 /** A number from a field, or an error naming the field. */
-function number(id, name) {
-  const text = $(id).value.trim();
+function number(input, name) {
+  const text = input.value.trim();
   const v = text === '' ? NaN : Number(text);
   if (!Number.isFinite(v)) throw new Error(`${name}: "${text}" is not a number`);
   return v;
@@ -29,30 +17,36 @@ function number(id, name) {
 
 export class SteerPanel {
   /**
+   * @param {HTMLElement} root the goal panel
    * @param {object} o courses, policies, configurations (the model's lists); getSim();
    *   pose() -> {x, y, yaw} of the live model; propulsion() -> the propulsion slider's value;
    *   contrast() -> bool; onStart() once a goal is set (the model has ended any schedule);
    *   onActive(bool) when the controller takes over or hands back
    */
-  constructor(o) {
+  constructor(root, o) {
     Object.assign(this, o);
-    this.spec = null; // the goal as last given to the model, re-given after a reset
-    this.coursePath = null;
-    this.announced = false;
-    this.coloured = false; // the trace holds controller colours (until a reset without a goal)
+    this.$ = (id) => root.querySelector(`#${id}`);
+    this.spec = null; // the goal as given to the model, while it steers
+    this.coursePath = null; // drawn while the goal steers, and after it is reached until a reset
+    this.done = null; // the last goal's ending, in words, until a reset or a new goal
+    this.coloured = false; // the trace holds controller colours (until a reset)
     this.cruiseEdited = false;
+    this.defaults = {};
 
-    for (const c of this.courses) $('steer-course').append(new Option(c.name, c.id));
-    for (const p of this.policies) $('steer-policy').append(new Option(p.name, p.id));
-    $('steer-policy').value = this.policies.some((p) => p.id === 'best') ? 'best' : this.policies[0].id;
-    $('steer-course').addEventListener('change', () => this.showCourse());
-    $('steer-policy').addEventListener('change', () => this.showPolicy());
-    $('steer-cruise').addEventListener('input', () => { this.cruiseEdited = true; });
-    $('steer-form').addEventListener('submit', (e) => {
+    for (const c of this.courses) this.$('steer-course').append(new Option(c.name, c.id));
+    for (const p of this.policies) this.$('steer-policy').append(new Option(p.name, p.id));
+    this.defaults.policy = this.policies.some((p) => p.id === 'best') ? 'best' : this.policies[0].id;
+    this.defaults.course = this.$('steer-course').value;
+    this.$('steer-policy').value = this.defaults.policy;
+    for (const id of ['steer-ahead', 'steer-left']) this.defaults[id] = this.$(id).value;
+    this.$('steer-course').addEventListener('change', () => this.showCourse());
+    this.$('steer-policy').addEventListener('change', () => this.showPolicy());
+    this.$('steer-cruise').addEventListener('input', () => { this.cruiseEdited = true; });
+    this.$('steer-form').addEventListener('submit', (e) => {
       e.preventDefault();
       this.start();
     });
-    $('steer-stop').addEventListener('click', () => this.stop());
+    this.$('steer-stop').addEventListener('click', () => this.stop());
     this.showCourse();
     this.showPolicy();
     this.setCruiseDefault(this.propulsion());
@@ -61,53 +55,57 @@ export class SteerPanel {
   }
 
   showCourse() {
-    const c = this.courses.find((x) => x.id === $('steer-course').value);
-    $('steer-course-description').textContent = c.description;
+    const c = this.courses.find((x) => x.id === this.$('steer-course').value);
+    // The point course: the Goal tool makes a tap on the view the point (the model's own words
+    // for it speak of a click, which the view takes only with that tool on).
+    this.$('steer-course-description').textContent = c.id === 'point'
+      ? 'A point: the one in the fields below, relative to the animal, or one tapped on the view with the Goal tool.'
+      : c.description;
     const radius = c.radius !== null && c.radius !== undefined;
-    $('steer-radius-field').hidden = !radius;
-    $('steer-radius').disabled = !radius;
-    if (radius) $('steer-radius').value = String(c.radius);
+    this.$('steer-radius-field').hidden = !radius;
+    this.$('steer-radius').disabled = !radius;
+    if (radius) this.$('steer-radius').value = String(c.radius);
     const point = c.id === 'point';
-    $('steer-point-field').hidden = !point;
-    for (const id of ['steer-ahead', 'steer-left']) $(id).disabled = !point;
+    this.$('steer-point-field').hidden = !point;
+    for (const id of ['steer-ahead', 'steer-left']) this.$(id).disabled = !point;
   }
 
   showPolicy() {
-    const p = this.policies.find((x) => x.id === $('steer-policy').value);
-    $('steer-policy-description').textContent = p.description;
+    const p = this.policies.find((x) => x.id === this.$('steer-policy').value);
+    this.$('steer-policy-description').textContent = p.description;
     // Fixed strategies keep the cruise speed (the comparison is of the strategy alone); the
     // paper's and the best policies may slow down for a sharp turn, as animals do.
-    $('steer-adapt').checked = !p.id.startsWith('fixed:');
+    this.$('steer-adapt').checked = !p.id.startsWith('fixed:');
   }
 
   /** The cruise field follows the propulsion slider until someone types in it. */
   setCruiseDefault(propulsion) {
-    if (!this.cruiseEdited) $('steer-cruise').value = String(propulsion);
+    if (!this.cruiseEdited) this.$('steer-cruise').value = String(propulsion);
   }
 
   /** The goal's common part: policy, cruise, speed adaptation. */
   common() {
     return {
-      policy: $('steer-policy').value,
-      cruise: number('steer-cruise', 'cruise propulsion'),
-      adaptSpeed: $('steer-adapt').checked,
+      policy: this.$('steer-policy').value,
+      cruise: number(this.$('steer-cruise'), 'cruise propulsion'),
+      adaptSpeed: this.$('steer-adapt').checked,
     };
   }
 
   /** Start the course chosen in the form, from where the animal is now. */
   start() {
     try {
-      const course = $('steer-course').value;
+      const course = this.$('steer-course').value;
       const goal = { course, ...this.common() };
       if (course === 'point') {
         // The form gives the point relative to the animal; the model wants world cm.
-        const ahead = number('steer-ahead', 'distance ahead');
-        const left = number('steer-left', 'distance to the left');
+        const ahead = number(this.$('steer-ahead'), 'distance ahead');
+        const left = number(this.$('steer-left'), 'distance to the left');
         const { x, y, yaw } = this.pose();
         goal.x = x + ahead * Math.cos(yaw) - left * Math.sin(yaw);
         goal.y = y + ahead * Math.sin(yaw) + left * Math.cos(yaw);
-      } else if (!$('steer-radius').disabled) {
-        goal.radius = number('steer-radius', 'radius');
+      } else if (!this.$('steer-radius').disabled) {
+        goal.radius = number(this.$('steer-radius'), 'radius');
       }
       this.setGoal(goal);
     } catch (e) {
@@ -118,7 +116,7 @@ export class SteerPanel {
   /** A point target at world (x, y), with the policy and cruise of the form. */
   placePoint(x, y) {
     try {
-      $('steer-course').value = 'point';
+      this.$('steer-course').value = 'point';
       this.showCourse();
       this.setGoal({ course: 'point', x, y, ...this.common() });
     } catch (e) {
@@ -127,7 +125,9 @@ export class SteerPanel {
   }
 
   setGoal(goal) {
-    this.getSim().setGoal(goal); // throws with the bad field, value and range; ends a schedule
+    const sim = this.getSim();
+    if (sim.failed()) throw new Error('The model has fallen: reset it before giving it a goal');
+    sim.setGoal(goal); // throws with the bad field, value and range; ends a schedule
     this.onStart();
     this.spec = goal;
     this.afterSet();
@@ -135,53 +135,70 @@ export class SteerPanel {
     this.onActive(true);
   }
 
+  /** The model has (again) taken the goal in `spec`. */
   afterSet() {
     this.coursePath = this.getSim().coursePath();
-    this.announced = false; // the end of this course is not announced yet
+    this.done = null;
     this.coloured = true;
-    set('steer-announce', '');
-    $('steer-stop').disabled = false;
+    this.announce('');
+    this.$('steer-stop').disabled = false;
   }
 
-  /** Back to manual control (the model keeps the controls the controller last applied). */
-  stop() {
+  /** Back to manual control: the model keeps the controls the controller last applied, and the
+   * sliders take them. `ending` says why, when the course ended by itself. */
+  stop(ending = null) {
     if (!this.spec) return;
     this.getSim().clearGoal();
     this.spec = null;
-    this.coursePath = null;
-    $('steer-stop').disabled = true;
-    this.show(null);
+    if (!ending) this.coursePath = null;
+    this.done = ending;
+    this.$('steer-stop').disabled = true;
     this.onActive(false);
   }
 
-  /** After the model was reset: the same goal again, from the start pose. */
-  afterReset() {
-    if (this.spec) {
-      this.getSim().setGoal(this.spec);
-      this.afterSet();
-    } else {
-      this.coloured = false; // a new trace, without a controller's colours
-      this.show(null);
-    }
+  /** The model is about to be reset: the goal, if any, is over, and so is its drawing. */
+  beforeReset() {
+    this.stop();
+    this.coursePath = null;
+    this.done = null;
+    this.coloured = false; // a new trace, without a controller's colours
+    this.announce('');
+    this.show(null);
   }
 
   error(text) {
-    $('steer-error').textContent = text;
-    $('steer-error').hidden = !text;
+    this.$('steer-error').textContent = text;
+    this.$('steer-error').hidden = !text;
   }
 
-  /** Poll the controller's status (a few times a second). */
+  announce(text) {
+    const el = this.$('steer-announce');
+    if (el.textContent !== text) el.textContent = text;
+  }
+
+  /** Poll the controller's status (a few times a second); hand back once the course ends. */
   update() {
     if (!this.spec) return;
     const s = this.getSim().steerStatus();
     this.show(s);
-    if (s && s.finished && !this.announced) {
-      this.announced = true;
+    if (s && s.finished) {
       const errors = `path error ${fmt(s.pathErrorRms, 2, 'cm')} RMS, ${fmt(s.pathErrorMax, 2, 'cm')} at most`;
-      set('steer-announce', s.reached
-        ? `Goal reached in ${fmt(s.timeToGoal, 1, 's')} with ${this.policyName(s.policy)}: ${errors}.`
-        : `The course ended after ${fmt(s.elapsed, 1, 's')} without reaching the goal (${(100 * s.progress).toFixed(0)} % done): ${errors}.`);
+      const text = s.reached
+        ? `Goal reached in ${fmt(s.timeToGoal, 1, 's')} with ${this.policyName(s.policy)}: ${errors}. The sliders are yours again.`
+        : `The course ended after ${fmt(s.elapsed, 1, 's')} without reaching the goal (${(100 * s.progress).toFixed(0)} % done): ${errors}. The sliders are yours again.`;
+      this.announce(text);
+      this.stop(s.reached ? `goal reached in ${fmt(s.timeToGoal, 1, 's')}` : 'the course ended before the goal');
     }
+  }
+
+  /** The state shown on the view, while a goal steers or just after one ended. */
+  state(r) {
+    if (r.failure) return null;
+    if (this.spec) {
+      const s = this.getSim().steerStatus();
+      return s ? `Steering to a goal: ${(100 * s.progress).toFixed(0)} % (${s.configurationName})` : null;
+    }
+    return this.done ? `Walking (${this.done})` : null;
   }
 
   policyName(id) {
@@ -189,22 +206,30 @@ export class SteerPanel {
   }
 
   show(s) {
-    $('steer-status').hidden = !s;
-    $('steer-legend-box').hidden = !(s || this.coloured);
-    if (!s) return;
+    if (!s) {
+      this.$('steer-status').hidden = true;
+      this.$('steer-legend-box').hidden = !this.coloured;
+      return;
+    }
+    this.$('steer-status').hidden = false;
+    this.$('steer-legend-box').hidden = false;
+    const set = (id, text) => {
+      const el = this.$(id);
+      if (el.textContent !== text) el.textContent = text;
+    };
     set('steer-config', s.fell ? 'fell' : s.configurationName);
     set('steer-curvature', fmt(s.desiredCurvature, 3, '/cm'));
     set('steer-progress', `${(100 * s.progress).toFixed(0)} %`);
-    $('steer-progress-bar').value = s.progress;
+    this.$('steer-progress-bar').value = s.progress;
     set('steer-path-error', fmt(s.pathError, 2, 'cm'));
     set('steer-time', s.reached ? fmt(s.timeToGoal, 2, 's') : `– (${fmt(s.elapsed, 1, 's')} so far)`);
     set('steer-path-rms', `${fmt(s.pathErrorRms, 2, 'cm')} / ${fmt(s.pathErrorMax, 2, 'cm')}`);
-    for (const li of $('steer-legend').children) li.classList.toggle('now', Number(li.dataset.tag) === s.tag);
+    for (const li of this.$('steer-legend').children) li.classList.toggle('now', Number(li.dataset.tag) === s.tag);
   }
 
   /** The trace legend: one swatch per configuration, in the canvas's colours. */
   legend() {
-    const ul = $('steer-legend');
+    const ul = this.$('steer-legend');
     ul.replaceChildren();
     const contrast = this.contrast();
     for (const c of this.configurations) {
@@ -216,5 +241,18 @@ export class SteerPanel {
       li.append(key, c.tag === 0 ? `${c.name} (dashed)` : c.name);
       ul.append(li);
     }
+  }
+
+  /** The form's first values again (Reset all). */
+  resetForm() {
+    this.beforeReset();
+    this.$('steer-course').value = this.defaults.course;
+    this.$('steer-policy').value = this.defaults.policy;
+    for (const id of ['steer-ahead', 'steer-left']) this.$(id).value = this.defaults[id];
+    this.cruiseEdited = false;
+    this.showCourse();
+    this.showPolicy();
+    this.setCruiseDefault(this.propulsion());
+    this.error('');
   }
 }
