@@ -539,7 +539,7 @@ test('12a. goal steering: the corner course with the "best" policy is reached, t
     await fastForward(page, 0.5);
     assert.equal(await mode(page), 'goal');
     assert.equal(await locked(page), true, 'the sliders take no input while the controller steers');
-    assert.match(await text(page, 'out-state'), /^Steering to a goal: \d+ %/);
+    assert.match(await text(page, 'out-state'), /^To the goal, \d+ %: /);
 
     // On the Walk and turn screen, the locked sliders say why, with a Stop beside them.
     await goScreen(page, 'walk');

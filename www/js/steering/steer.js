@@ -196,7 +196,7 @@ export class SteerPanel {
     if (r.failure) return null;
     if (this.spec) {
       const s = this.getSim().steerStatus();
-      return s ? `Steering to a goal: ${(100 * s.progress).toFixed(0)} % (${s.configurationName})` : null;
+      return s ? `To the goal, ${(100 * s.progress).toFixed(0)} %: ${s.configurationName}` : null;
     }
     return this.done ? `Walking (${this.done})` : null;
   }
