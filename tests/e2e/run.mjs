@@ -241,6 +241,14 @@ test('8. controls and readouts are labelled, sliders show value and unit', { tim
       }
       assert.ok(out && out.includes(unit) && /\d/.test(out), `#${id} output "${out}" shows a value in ${unit}`);
     }
+    // The plain labels keep the paper's words in the sliders' names, and the measures theirs.
+    for (const [word, id] of [['propulsion', 'ctl-propulsion'], ['bending', 'ctl-bending'], ['lateral force', 'ctl-lateral-force'], ['lateral shift', 'ctl-lateral-shift'], ['axial shift', 'ctl-axial-shift']]) {
+      const slider = page.getByRole('slider', { name: new RegExp(`\\b${word}\\b`) });
+      assert.equal(await slider.count(), 1, `one slider named with "${word}"`);
+      assert.equal(await slider.getAttribute('id'), id);
+    }
+    assert.equal(await page.$eval('#out-speed', (o) => o.labels[0].textContent.trim()), 'Speed');
+    assert.equal(await page.$eval('#out-curvature', (o) => o.labels[0].textContent.trim()), 'Curvature');
     for (const id of ['out-time', 'out-speed', 'out-curvature', 'out-radius', 'out-stride', 'out-duty-lf', 'out-duty-rf', 'out-duty-lh', 'out-duty-rh', 'out-ratio-fore', 'out-ratio-hind', 'out-stage']) {
       const labels = await page.$eval(`#${id}`, (el) => [...(el.labels || [])].map((l) => l.textContent.trim()));
       assert.ok(labels.length > 0, `#${id} is labelled by a <label for>`);
