@@ -35,3 +35,31 @@ fn bending_plus_lateral_force_turns_sharper_than_bending_alone() {
     let (pair, bending) = (k("bending-lateral-force"), k("bending-slow"));
     assert!(pair > 1.2 * bending, "pair {pair} vs bending {bending}");
 }
+
+/// A preset as the page runs it: its start (three strides straight, three of ramp, then slewed
+/// controls, `interactive::Steering`) for `seconds`; whether it is still up, and the curvature of
+/// its last three LF touchdowns.
+fn as_on_the_page(c: quadturn::Controls, seconds: f64) -> (bool, Option<f64>) {
+    use quadturn::model::interactive::Steering;
+    use quadturn::model::metrics::recent;
+    use quadturn::model::protocol::CONTROL_PERIOD;
+    let params = quadturn::Params { controls: c, ..quadturn::Params::default() };
+    let start = quadturn::Params { controls: c.with_asymmetry_gain(0.0), ..params };
+    let mut sim = quadturn::Simulation::with_start(&start, c.turn_sign()).unwrap();
+    let mut steering = Steering::new(&params);
+    while sim.time() < seconds && sim.failure().is_none() {
+        sim.set_controls(steering.update(sim.time(), CONTROL_PERIOD)).unwrap();
+        sim.advance(CONTROL_PERIOD);
+    }
+    (sim.failure().is_none(), recent(sim.events(), quadturn::Limb::LF, 3).and_then(|w| w.curvatures.last().copied()))
+}
+
+#[test]
+fn every_preset_walks_from_the_pages_shorter_start_into_the_same_turn() {
+    for p in &PRESETS {
+        let (up, k) = as_on_the_page(p.controls, 40.0);
+        assert!(up, "{}: falls on the page", p.id);
+        let (k, want) = (k.unwrap(), outcome(p.controls).curvature.unwrap());
+        assert!((k - want).abs() <= 0.05 * want.abs() + 1e-6, "{}: {k} on the page, {want} by the protocol", p.id);
+    }
+}

@@ -50,8 +50,8 @@ pub const PRESETS: [Preset; 5] = [
         description: "About 9 cm/s: 200 dyn pushed sideways by each forelimb in stance; the paper's best strategy at 5-15 cm/s." },
     Preset { id: "lateral-shift-fast", name: "Lateral shift at high speed", regime: FAST, controls: c(850.0, 0.0, 0.0, 0.5, 0.4),
         description: "About 22 cm/s: every paw lands 0.5 cm to the right, so propulsion pushes left; the paper's best strategy at 15-40 cm/s, with 0.4 cm axial shift." },
-    Preset { id: "bending-lateral-force", name: "Bending plus lateral force", regime: SLOW, controls: c(100.0, 0.5, 20.0, 0.0, 1.0),
-        description: "About 2.2 cm/s: 0.5 rad of bending with 20 dyn of lateral force turns sharper than bending alone (radius about 3.7 cm)." },
+    Preset { id: "bending-lateral-force", name: "Bending plus lateral force", regime: SLOW, controls: c(110.0, 0.5, 20.0, 0.0, 1.0),
+        description: "About 2.4 cm/s: 0.5 rad of bending with 20 dyn of lateral force turns sharper than bending alone (radius about 3.6 cm)." },
 ];
 
 /// The preset with this id.

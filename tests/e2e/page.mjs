@@ -547,20 +547,14 @@ test('P11. each preset is in the regime it names: speed band and turn, measured 
     const ids = await page.$$eval('#preset option', (os) => os.map((o) => o.value).filter(Boolean));
     assert.deepEqual(ids, Object.keys(REGIMES), 'every preset has its regime here');
     const got = {};
-    for (const id of ids.filter((x) => x !== 'bending-lateral-force')) got[id] = await presetRun(page, id);
+    for (const id of ids) got[id] = await presetRun(page, id);
     console.log(`presets: ${Object.entries(got).map(([id, g]) => `${id} ${g.speed} cm/s ${g.curvature} /cm`).join('; ')}`);
   }, { clock: true });
 });
 
-// The combined preset (0.5 rad and 20 dyn at 100 dyn) falls during the page's start-up, whose
-// ramp is three strides: so does `quadturn run --propulsion 100 --bending 0.5 --lateral-force 20
-// --axial-shift 1 --duration 14` (support lost at 8.7 s), while the default, longer protocol
-// and adding the force once bending is steady both turn at 0.273 /cm. The preset and the
-// start-up ramp are the model's (src/wasm.rs, src/protocol.rs): reported, not changed here.
-test('P11b. the bending plus lateral force preset turns sharper than bending alone', {
-  timeout: TEST_TIMEOUT,
-  todo: 'the preset falls in the 3-stride start-up ramp; a fix belongs to src/ (the preset or the ramp)',
-}, async () => {
+// The combined preset must survive the page's start-up (three strides straight, three of ramp),
+// not only the longer protocol (tests/presets.rs checks both natively and under Node).
+test('P11b. the bending plus lateral force preset turns sharper than bending alone', { timeout: TEST_TIMEOUT }, async () => {
   await withPage('?speed=4', async ({ page }) => {
     const alone = await presetRun(page, 'bending-slow');
     const both = await presetRun(page, 'bending-lateral-force');

@@ -735,7 +735,9 @@ test('12c. with the push tool, a drag on the view pushes the body; a very strong
     await dragOnView(page, { x: view.x + 5, y: view.y + view.h - 5 }, width - 5 - view.x, -(view.y + view.h - 10));
     const hard = await text(page, 'push-status');
     assert.match(hard, /^Push of 1000 g·cm\/s \(the limit\)/, `a drag far beyond the limit is capped: ${hard}`);
-    const fell = await waitFor(() => failureText(page), 10_000, { label: 'a fall after the strong push' });
+    // Simulated time, not wall time, decides the fall: on a loaded machine the page may run
+    // slower than real time, so allow for it.
+    const fell = await waitFor(() => failureText(page), 30_000, { label: 'a fall after the strong push' });
     assert.match(fell, /Fell at t = [\d.]+ s: the body/);
     await waitFor(async () => /the model fell/.test(await text(page, 'push-status')), 5000, { label: 'the push status to report the fall' });
     console.log(`push: ${hard.replace(/, at t.*/, '')} -> ${fell}`);
