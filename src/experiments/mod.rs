@@ -3,8 +3,10 @@
 //!
 //! Imports the model (and, natively, the output helpers); nothing of steering or the front doors.
 
+pub mod colour;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
+pub mod panels;
 pub mod presets;
 pub mod sweep;
 pub mod sweep_file;

@@ -37,6 +37,24 @@ impl Kind {
         }
     }
 
+    /// The kind a label names: `bending`, `bending+lateral-force` or
+    /// `lateral-force-vs-lateral-shift` (the CLI's and the figures' spelling).
+    pub fn parse(label: &str) -> Result<Kind, ParamError> {
+        let bad = || ParamError::text("kind", label, "one strategy (bending, lateral-force, lateral-shift), two joined by + or by -vs-".into());
+        let two = |sep: &str| -> Option<(Strategy, Strategy)> {
+            let (a, b) = label.split_once(sep)?;
+            let (a, b) = (Strategy::parse(a)?, Strategy::parse(b)?);
+            (a != b).then_some((a, b))
+        };
+        if let Some(s) = Strategy::parse(label) {
+            Ok(Kind::Single(s))
+        } else if label.contains("-vs-") {
+            two("-vs-").map(|(a, b)| Kind::Opposed(a, b)).ok_or_else(bad)
+        } else {
+            two("+").map(|(a, b)| Kind::Pair(a, b)).ok_or_else(bad)
+        }
+    }
+
     /// The two strategies of a pair or an opposed pair.
     pub fn two(&self) -> Option<(Strategy, Strategy)> {
         match *self {

@@ -98,7 +98,7 @@ pub fn render(spec: &SweepSpec, shard: Option<(usize, usize)>, results: &[CellRe
         let cells: Vec<serde_json::Value> = results.iter().map(|r| serde_json::to_value(r).unwrap_or_default()).collect();
         return json_text(&id, cells);
     }
-    csv_text(&id, results.iter().map(csv_row))
+    csv_file(&id, results.iter().map(csv_row))
 }
 
 fn json_text(id: &Identity, cells: Vec<serde_json::Value>) -> String {
@@ -106,7 +106,8 @@ fn json_text(id: &Identity, cells: Vec<serde_json::Value>) -> String {
     serde_json::to_string_pretty(&file).unwrap_or_default() + "\n"
 }
 
-fn csv_text(id: &Identity, rows: impl Iterator<Item = String>) -> String {
+/// A CSV sweep file from its identity and rows (in cell order).
+pub fn csv_file(id: &Identity, rows: impl Iterator<Item = String>) -> String {
     let mut s = String::with_capacity(200 * (id.rows + 2));
     let _ = writeln!(s, "{}", id.csv_line());
     let _ = writeln!(s, "{CSV_HEADER}");
@@ -231,5 +232,5 @@ pub fn merge(files: &[(String, String)], json: bool) -> Result<String, String> {
         let cells: Vec<serde_json::Value> = rows.into_iter().filter_map(|(_, r)| if let Row::Json(v) = r { Some(v) } else { None }).collect();
         return Ok(json_text(&id, cells));
     }
-    Ok(csv_text(&id, rows.into_iter().filter_map(|(_, r)| if let Row::Csv(s) = r { Some(s) } else { None })))
+    Ok(csv_file(&id, rows.into_iter().filter_map(|(_, r)| if let Row::Csv(s) = r { Some(s) } else { None })))
 }

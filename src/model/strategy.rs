@@ -53,6 +53,11 @@ impl Strategy {
             Strategy::LateralShift => 0.99,
         }
     }
+    /// This strategy's magnitude in `c`.
+    pub fn value(self, c: &Controls) -> f64 {
+        Params { controls: *c, ..Params::default() }.get(self.id())
+    }
+
     /// The controls with this strategy's magnitude set to `value`.
     pub fn apply(self, c: &mut Controls, value: f64) {
         let mut p = Params { controls: *c, ..Params::default() };

@@ -16,7 +16,7 @@ mod sweeps;
 mod tables;
 
 pub use simulation::Simulation;
-pub use sweeps::{run_protocol, sweep_group};
+pub use sweeps::{heatmap_colour, panel_column, panel_csv, panel_plan, run_protocol};
 pub use tables::*;
 
 use wasm_bindgen::prelude::*;

@@ -1,11 +1,17 @@
-//! Whole runs of the protocol from JS: one run (as `quadturn run --json`) and the sweep cells the
-//! figure workers compute, sharing a warm-up.
+//! Whole runs of the protocol from JS: one run (as `quadturn run --json`), and the page's heatmap
+//! panels (`experiments::panels`): their plan, one column of cells at a time for a worker (the
+//! cells of a column share a warm-up), the CSV of the computed cells exactly as `quadturn sweep`
+//! writes it, and the heatmap colours (`experiments::colour`, the figures' table).
 
-use super::convert::{js_err, js_text, params_from_js, to_js};
-use crate::experiments::sweep::{run_group, Cell};
-use crate::model::params::Controls;
+use super::convert::{get_field, js_err, js_text, params_from_js, to_js};
+use crate::experiments::colour;
+use crate::experiments::panels::{panel, SPEED_PER_DYN};
+use crate::experiments::sweep::{csv_row, run_group, Cell, CellResult, Kind, SweepSpec, CSV_HEADER};
+use crate::experiments::sweep_file::{self, Identity};
+use crate::model::params::{ParamError, Params};
 use crate::model::protocol::{self, Protocol};
 use crate::model::strategy::Strategy;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// Run the paper's protocol (as `quadturn run --json`); `duration` (s) scales it.
@@ -20,27 +26,121 @@ pub fn run_protocol(params: JsValue, duration: Option<f64>) -> Result<JsValue, J
     to_js(&protocol::run(&p, &protocol).map_err(js_err)?)
 }
 
-/// Run sweep cells that share propulsion and axial shift, with one warm-up for all of them
-/// (each result equals `runProtocol` of that cell). `base`: parameters as for `Simulation`
-/// (propulsion, axial-shift, ...); `cells`: an array of objects giving `bending`,
-/// `lateral-force` and `lateral-shift` (missing ones 0). Returns one result per cell.
-#[wasm_bindgen(js_name = sweepGroup)]
-pub fn sweep_group(base: JsValue, cells: JsValue) -> Result<JsValue, JsError> {
-    let base = params_from_js(base)?;
-    let list: &js_sys::Array = cells.dyn_ref().ok_or_else(|| js_err("cells: expected an array of objects"))?;
-    let mut out = Vec::with_capacity(list.length() as usize);
-    for (k, item) in list.iter().enumerate() {
-        let mut c = Controls { bending: 0.0, lateral_force: 0.0, lateral_shift: 0.0, ..base.controls };
-        for st in Strategy::ALL {
-            let v = js_sys::Reflect::get(&item, &JsValue::from_str(st.name())).unwrap_or(JsValue::UNDEFINED);
-            if v.is_undefined() {
-                continue;
-            }
-            let x = v.as_f64().ok_or_else(|| js_err(format!("invalid cells[{k}].{} = {}: valid range is a number", st.name(), js_text(&v))))?;
-            st.apply(&mut c, x);
-        }
-        out.push(Cell { index: k, controls: c, intensity: 0.0, s: None });
+/// The panel a request names: `{kind, n, axialShift, s}` with `kind` as the CLI labels a sweep
+/// (`bending`, `bending+lateral-force`, `lateral-force-vs-lateral-shift`), n cells per side,
+/// the axial shift (cm) and, for a pair, s.
+fn panel_from_js(request: &JsValue) -> Result<SweepSpec, JsError> {
+    if !request.is_object() {
+        return Err(js_err(format!("invalid panel: expected an object {{kind, n, axialShift, s}}, got {}", js_text(request))));
     }
-    let results = run_group(&base, &out).map_err(js_err)?;
-    to_js(&results)
+    let kind = get_field(request, "kind");
+    let kind = Kind::parse(&kind.as_string().ok_or_else(|| js_err(ParamError::text("kind", &js_text(&kind), "a sweep label".into())))?).map_err(js_err)?;
+    let number = |key: &str, range: &str| -> Result<Option<f64>, JsError> {
+        let v = get_field(request, key);
+        if v.is_undefined() || v.is_null() {
+            return Ok(None);
+        }
+        v.as_f64().map(Some).ok_or_else(|| js_err(format!("invalid {key} = {}: valid range is a number in {range}", js_text(&v))))
+    };
+    let n = number("n", "[2, 100]")?.ok_or_else(|| js_err("missing n: cells per side, 2 to 100"))?;
+    if n.fract() != 0.0 || n < 0.0 {
+        return Err(js_err(ParamError::new("n", n, "[2, 100] cells per side (a whole number)".into())));
+    }
+    let axial = number("axialShift", "[0, 2] cm")?.ok_or_else(|| js_err("missing axialShift (cm)"))?;
+    let s = number("s", "[0, 1]")?;
+    panel(kind, n as usize, axial, s, Params::default()).map_err(js_err)
+}
+
+/// A panel's plan for the page: its grid (propulsion, intensity or t), the magnitudes of every
+/// cell column by column, as controls by their table names (positive turns left), and what the
+/// file of its results will say it is.
+#[wasm_bindgen(js_name = panelPlan)]
+pub fn panel_plan(request: JsValue) -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Plan {
+        kind: String,
+        propulsion: Vec<f64>,
+        intensity: Vec<f64>,
+        s: Option<f64>,
+        axial_shift: f64,
+        speed_per_dyn: f64,
+        /// Per column (propulsion), per row (intensity): the turning controls of the cell.
+        columns: Vec<Vec<std::collections::BTreeMap<&'static str, f64>>>,
+        identity: Identity,
+        csv_header: &'static str,
+    }
+    let spec = panel_from_js(&request)?;
+    let n = spec.intensity.len();
+    let cells = spec.cells();
+    let columns = cells
+        .chunks(n)
+        .map(|col| col.iter().map(|c| Strategy::ALL.iter().map(|s| (s.name(), s.value(&c.controls))).filter(|(_, v)| *v != 0.0).collect()).collect())
+        .collect();
+    to_js(&Plan {
+        kind: spec.kind.label(),
+        propulsion: spec.propulsion.clone(),
+        intensity: spec.intensity.clone(),
+        s: spec.s.first().copied(),
+        axial_shift: spec.axial_shift[0],
+        speed_per_dyn: SPEED_PER_DYN,
+        columns,
+        identity: Identity::new(&spec, None, cells.len()),
+        csv_header: CSV_HEADER,
+    })
+}
+
+/// One result of `panelColumn`: the cell's result with its CSV row, as `quadturn sweep` writes it.
+#[derive(Serialize)]
+struct ColumnResult<'a> {
+    #[serde(flatten)]
+    result: &'a CellResult,
+    row: String,
+}
+
+/// Compute column `col` of a panel (cells sharing propulsion and axial shift, one warm-up):
+/// each cell's result equals `runProtocol` of that cell, and its `row` is the CLI's CSV row.
+#[wasm_bindgen(js_name = panelColumn)]
+pub fn panel_column(request: JsValue, col: usize) -> Result<JsValue, JsError> {
+    let spec = panel_from_js(&request)?;
+    let n = spec.intensity.len();
+    if col >= spec.propulsion.len() {
+        return Err(js_err(ParamError::new("col", col as f64, format!("[0, {}]", spec.propulsion.len() - 1))));
+    }
+    let cells: Vec<Cell> = spec.cells()[col * n..(col + 1) * n].to_vec();
+    let results = run_group(&spec.base, &cells).map_err(js_err)?;
+    let out: Vec<ColumnResult> = results.iter().map(|r| ColumnResult { result: r, row: csv_row(r) }).collect();
+    to_js(&out)
+}
+
+/// The CSV file of a panel's computed cells, byte for byte what `quadturn sweep` writes for the
+/// same grid (its identity line, the header, the rows in cell order): `rows` are the `row`s of
+/// `panelColumn` results, in any order. With every cell it merges like a sweep's file.
+#[wasm_bindgen(js_name = panelCsv)]
+pub fn panel_csv(request: JsValue, rows: Vec<String>) -> Result<String, JsError> {
+    let spec = panel_from_js(&request)?;
+    let total = spec.cells().len();
+    let mut indexed = Vec::with_capacity(rows.len());
+    for (k, r) in rows.into_iter().enumerate() {
+        let i = r.split(',').next().and_then(|c| c.parse::<usize>().ok()).filter(|&i| i < total);
+        let i = i.ok_or_else(|| js_err(format!("invalid rows[{k}]: not a row of this panel (cell index 0 to {})", total - 1)))?;
+        indexed.push((i, r));
+    }
+    indexed.sort_by_key(|r| r.0);
+    if let Some(w) = indexed.windows(2).find(|w| w[0].0 == w[1].0) {
+        return Err(js_err(format!("invalid rows: cell {} given twice", w[0].0)));
+    }
+    Ok(sweep_file::csv_file(&Identity::new(&spec, None, indexed.len()), indexed.into_iter().map(|(_, r)| r)))
+}
+
+/// The heatmap colour of `x` as 0xRRGGBB: `sequential` (viridis, x in [0, 1]) or `diverging`
+/// (RdBu, x in [-1, 1]), clamped; the figures' SVGs use the same table.
+#[wasm_bindgen(js_name = heatmapColour)]
+pub fn heatmap_colour(scale: &str, x: f64) -> Result<u32, JsError> {
+    let [r, g, b] = match scale {
+        "sequential" => colour::sequential(x),
+        "diverging" => colour::diverging(x),
+        other => return Err(js_err(ParamError::text("scale", other, "one of sequential, diverging".into()))),
+    };
+    Ok(u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b))
 }

@@ -13,6 +13,8 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
+import os from 'node:os';
+import { spawnSync } from 'node:child_process';
 import {
   ROOT, ARTIFACTS, WAIT, TEST_TIMEOUT, origin, loadPage, withPage, text, readNumber, value, snapshot,
   failureText, sleep, waitFor, readSettled, setSlider, waitReadout, canvasStats, EXPECT_NO_FAILURE,
@@ -306,7 +308,22 @@ async function downloadOf(page, selector) {
   return { name: download.suggestedFilename(), bytes: fs.readFileSync(file) };
 }
 
-const CSV_HEADER = 'propulsion,bending,lateral_force,lateral_shift,axial_shift,stable,failure,speed,curvature,duty_ratio_fore,duty_ratio_hind';
+/** A sweep CSV file: its identity line, its header and its rows as objects by column name. */
+function sweepCsv(text) {
+  const lines = text.trim().split('\n');
+  const header = lines[1].split(',');
+  const rows = lines.slice(2).map((l) => Object.fromEntries(l.split(',').map((v, i) => [header[i], v])));
+  return { identity: lines[0], header: lines[1], rows, fields: lines.slice(2).map((l) => l.split(',').length) };
+}
+
+/** `quadturn sweep ARGS` with the release CLI, and the file it writes. */
+function cliSweep(args) {
+  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'quadturn-e2e-')), 'sweep.csv');
+  const bin = process.env.QUADTURN_BIN || path.join(ROOT, 'target/release/quadturn');
+  const r = spawnSync(bin, ['sweep', ...args, '--out', out], { encoding: 'utf8', env: { ...process.env, RAYON_NUM_THREADS: '2' } });
+  assert.equal(r.status, 0, `${bin} sweep: ${r.stderr}`);
+  return fs.readFileSync(out, 'utf8');
+}
 
 test('9. figures view: a small grid completes, the heatmap is drawn, exports produce files', { timeout: TEST_TIMEOUT }, async () => {
   await withPage('?paused=1#figures', async ({ page, errors }) => {
@@ -344,18 +361,19 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
 
     const csv = await downloadOf(page, '#fig-csv');
     assert.equal(csv.name, 'quadturn-sweep.csv');
-    const lines = csv.bytes.toString('utf8').trim().split('\n');
-    assert.equal(lines[0], CSV_HEADER);
-    assert.equal(lines.length, 101, `${lines.length - 1} data rows`);
-    const rows = lines.slice(1).map((l) => l.split(','));
-    assert.ok(rows.every((r) => r.length === 11), 'every row has 11 fields');
-    const stable = rows.filter((r) => r[5] === 'true').length;
+    const file = sweepCsv(csv.bytes.toString('utf8'));
+    assert.match(file.identity, /^# quadturn-sweep version=\S+ spec=[0-9a-f]{16} shard=1\/1 cells=100 rows=100$/);
+    assert.equal(file.rows.length, 100, `${file.rows.length} data rows`);
+    assert.ok(file.fields.every((n) => n === file.header.split(',').length), 'every row has every column');
+    const stable = file.rows.filter((r) => r.stable === 'true').length;
     assert.ok(stable > 0 && stable < 100, `${stable} stable cells of 100`);
-    assert.ok(rows.every((r) => r[4] === '1'), 'axial shift 1 in every row');
-    // Ordered by propulsion, then intensity, whatever order the workers finished in.
-    const keys = rows.map((r) => [Number(r[0]), Number(r[2])]);
-    assert.ok(keys.every((k, i) => i === 0 || k[0] > keys[i - 1][0] || (k[0] === keys[i - 1][0] && k[1] > keys[i - 1][1])), 'rows sorted');
-    console.log(`figures: CSV ${lines.length - 1} rows, ${stable} stable`);
+    assert.ok(file.rows.every((r) => r.axial_shift === '1'), 'axial shift 1 in every row');
+    // In cell order (propulsion, then intensity), whatever order the workers finished in.
+    assert.deepEqual(file.rows.map((r) => Number(r.cell)), [...Array(100).keys()], 'rows in cell order');
+    // The browser's cells are the native sweep's: the same file as `quadturn sweep`, byte for byte.
+    const native = cliSweep(['--strategy', 'lateral-force', '--propulsion', '34:1350:10', '--intensity', '0:500:10', '--axial-shift', '1']);
+    assert.equal(csv.bytes.toString('utf8'), native, 'the page exports what quadturn sweep writes');
+    console.log(`figures: CSV ${file.rows.length} rows, ${stable} stable, byte for byte the native sweep's`);
     // The same grid on three workers (so columns arrive in another order): the same CSV, byte for byte.
     const again = await page.evaluate(async () => {
       const { SweepPool } = await import('./js/figures/sweep-pool.js');
@@ -366,7 +384,7 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
       const results = [];
       const pool = new SweepPool(3);
       try {
-        await pool.run(grid.columns, (col, r) => { results[col] = r; });
+        await pool.run(grid.request, grid.n, (col, r) => { results[col] = r; });
       } finally {
         pool.terminate();
       }
@@ -427,7 +445,13 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
     const m = /^done: 1600 cells in ([\d.]+) s \((\d+) workers\)$/.exec(run.status);
     assert.ok(m, `#fig-status: "${run.status}"`);
     const seconds = Number(m[1]);
-    console.log(`figures: 40x40 panel in ${seconds.toFixed(1)} s (${m[2]} workers); ${run.wall.toFixed(1)} s from the click as the test saw it`);
+    // The same panel natively on two threads, in the same run: the figure the page aims at (a
+    // benchmark printed, not asserted: these machines are shared).
+    const t0 = performance.now();
+    cliSweep(['--strategy', 'lateral-force', '--propulsion', '34:1350:40', '--intensity', '0:500:40', '--axial-shift', '1']);
+    const native = (performance.now() - t0) / 1000;
+    console.log(`figures: 40x40 panel in ${seconds.toFixed(1)} s (${m[2]} workers); ${run.wall.toFixed(1)} s from the click as the test saw it; `
+      + `natively on 2 threads ${native.toFixed(2)} s (the process), browser / native = ${(seconds / native).toFixed(2)}`);
     assert.ok(run.seen.filter((s) => /^\d+ \/ 1600 cells/.test(s)).length >= 3, `fills in progressively: ${run.seen.join(' | ')}`);
     assert.ok(seconds < 30, `40 x 40 took ${seconds} s`);
     const st = await canvasStats(page, 'fig-heatmap');
@@ -447,7 +471,7 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
     await sleep(500);
     assert.equal(await text(page, 'fig-status'), cancelled, 'nothing arrives after Cancel');
     const csv = await downloadOf(page, '#fig-csv');
-    assert.equal(csv.bytes.toString('utf8').trim().split('\n').length - 1, Number(kept[1]), 'the CSV holds the kept cells');
+    assert.equal(sweepCsv(csv.bytes.toString('utf8')).rows.length, Number(kept[1]), 'the CSV holds the kept cells');
     console.log(`figures: ${cancelled}`);
 
     // A worker's error comes back as an error, not silence.
@@ -455,7 +479,7 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
       const { SweepPool } = await import('./js/figures/sweep-pool.js');
       const pool = new SweepPool(2);
       try {
-        await pool.run([{ base: { propulsion: -5, 'axial-shift': 1 }, cells: [{}] }], () => {});
+        await pool.run({ kind: 'lateral-force', n: 2, axialShift: 5 }, 1, () => {});
         return 'resolved';
       } catch (e) {
         return `col ${e.col}: ${e.message}`;
@@ -463,7 +487,7 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
         pool.terminate();
       }
     });
-    assert.match(message, /^col 0: .*propulsion/, `the pool's rejection: ${message}`);
+    assert.match(message, /^col 0: invalid axial-shift = 5: valid range is/, `the pool's rejection: ${message}`);
     assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
   });
 });
@@ -937,10 +961,10 @@ test('11b. figures view: lateral force against lateral shift, 10 x 10, signed cu
 
     // The cells as computed: the force positive, the shift negative, turns to both sides.
     const csv = await downloadOf(page, '#fig-csv');
-    const rows = csv.bytes.toString('utf8').trim().split('\n').slice(1).map((l) => l.split(','));
+    const { rows } = sweepCsv(csv.bytes.toString('utf8'));
     assert.equal(rows.length, 100);
-    assert.ok(rows.every((r) => Number(r[2]) >= 0 && Number(r[3]) <= 0 && r[3] !== '-0'), 'force >= 0, shift <= 0, no -0');
-    const turns = rows.map((r, i) => ({ col: Math.floor(i / 10), row: i % 10, force: Number(r[2]), k: r[5] === 'true' ? Number(r[8]) : NaN }));
+    assert.ok(rows.every((r) => Number(r.lateral_force) >= 0 && Number(r.lateral_shift) <= 0 && r.lateral_shift !== '-0'), 'force >= 0, shift <= 0, no -0');
+    const turns = rows.map((r, i) => ({ col: Math.floor(i / 10), row: i % 10, force: Number(r.lateral_force), k: r.stable === 'true' ? Number(r.curvature) : NaN }));
     // The sharpest turn each way with some lateral force (so the turn direction is left and
     // the shift is against it).
     const sharpest = (sign) => turns.filter((c) => c.force > 0 && sign * c.k > 0.005).sort((a, b) => sign * (b.k - a.k))[0];

@@ -159,6 +159,9 @@ async function main() {
 
   // Another view (the figures) loads a cell's controls into the live model:
   // document.dispatchEvent(new CustomEvent('quadturn-load', { detail: signedControls })).
+  // While the figure screen's workers compute a panel, the live model holds: it would take a
+  // core from them, and nobody watches it then.
+  document.addEventListener('quadturn-sweep', (e) => play.loop.hold(e.detail.running));
   document.addEventListener('quadturn-load', (e) => {
     play.load({ ...defaults, ...e.detail });
     if (!play.loop.playing) play.loop.setPlaying(true);

@@ -3,9 +3,9 @@
 //! from which sweeps, is decided in `mod.rs`.
 
 use super::{dedup, step, Curve, Res, PROPULSION, SPEED_PER_DYN};
+use crate::experiments::colour;
 use crate::experiments::sweep::CellResult;
 use plotters::prelude::*;
-use plotters::style::colors::colormaps::ViridisRGB;
 use std::path::Path;
 
 pub(super) type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
@@ -35,34 +35,15 @@ pub(super) const AXIAL_COLOURS: [RGBColor; 8] = [
     RGBColor(225, 221, 20),
 ];
 
+/// The heatmaps' colours come from `experiments::colour`, the table the page uses too.
 pub(super) fn viridis(x: f64) -> RGBColor {
-    ViridisRGB::get_color(x.clamp(0.0, 1.0))
+    let [r, g, b] = colour::sequential(x);
+    RGBColor(r, g, b)
 }
 
-/// ColorBrewer's RdBu (11 classes), from -1 (blue: right turns) through white (0) to +1 (red:
-/// left turns); www/js/colormap.js has the same stops, so the page and the SVG agree.
-pub const DIVERGING: [(u8, u8, u8); 11] = [
-    (5, 48, 97),
-    (33, 102, 172),
-    (67, 147, 195),
-    (146, 197, 222),
-    (209, 229, 240),
-    (247, 247, 247),
-    (253, 219, 199),
-    (244, 165, 130),
-    (214, 96, 77),
-    (178, 24, 43),
-    (103, 0, 31),
-];
-
-/// The diverging colour at x in [-1, 1] (clamped), interpolated linearly between the stops.
 pub(super) fn diverging(x: f64) -> RGBColor {
-    let f = (x.clamp(-1.0, 1.0) + 1.0) / 2.0 * (DIVERGING.len() - 1) as f64;
-    let i = (f.floor() as usize).min(DIVERGING.len() - 2);
-    let w = f - i as f64;
-    let (a, b) = (DIVERGING[i], DIVERGING[i + 1]);
-    let mix = |p: u8, q: u8| (p as f64 + (q as f64 - p as f64) * w).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    let [r, g, b] = colour::diverging(x);
+    RGBColor(r, g, b)
 }
 
 /// How a heatmap colours curvature: viridis from 0 to a maximum where every turn is a left

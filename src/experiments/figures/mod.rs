@@ -13,10 +13,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
-/// Propulsion range of the heatmaps (dyn): about 1 to 40 cm/s.
-pub const PROPULSION: (f64, f64) = (34.0, 1350.0);
-/// Straight-walking speed per dyn of propulsion (cm/s/dyn), docs/MODEL.md point 1.
-pub const SPEED_PER_DYN: f64 = 0.0297;
+pub use crate::experiments::panels::{PROPULSION, SPEED_PER_DYN};
 /// Axial shifts of Fig. 6 (cm).
 pub const AXIAL_SHIFTS: [f64; 8] = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.5];
 /// Axial shifts of Fig. 7, per strategy: the paper's representative values.

@@ -33,6 +33,22 @@ const state = {
 
 const contrast = () => document.documentElement.classList.contains('contrast');
 
+/** While a sweep runs, the live model holds (main.js listens), so the workers get the cores. */
+function announceSweep(running) {
+  document.dispatchEvent(new CustomEvent('quadturn-sweep', { detail: { running } }));
+}
+
+/** Columns arrive faster than frames: redraw at most once a frame. */
+let drawPending = false;
+function drawSoon() {
+  if (drawPending) return;
+  drawPending = true;
+  requestAnimationFrame(() => {
+    drawPending = false;
+    draw();
+  });
+}
+
 function draw() {
   const highlight = state.hover ?? (document.activeElement === heatmap.canvas ? state.cursor : null);
   heatmap.draw({
@@ -122,12 +138,13 @@ async function compute() {
   $('fig-progress').max = total;
   $('fig-progress').value = 0;
   status(`0 / ${total} cells, ${state.workers} workers`);
+  announceSweep(true);
   buttons();
   showCaption();
   showCell(null);
   draw();
   try {
-    await state.pool.run(grid.columns, (col, results) => {
+    await state.pool.run(grid.request, grid.n, (col, results) => {
       if (run !== state.run) return;
       state.results[col] = results;
       state.done += results.length;
@@ -135,7 +152,7 @@ async function compute() {
       status(`${state.done} / ${total} cells, ${seconds().toFixed(1)} s`, false);
       showCaption();
       buttons();
-      draw();
+      drawSoon();
       const shown = state.hover ?? state.cursor;
       if (shown?.col === col) showCell(shown);
     });
@@ -151,7 +168,9 @@ async function compute() {
   } finally {
     if (run === state.run) {
       state.running = false;
+      announceSweep(false);
       buttons();
+      draw();
     }
   }
 }
@@ -163,6 +182,7 @@ function stop() {
   state.pool?.terminate();
   state.pool = null;
   state.running = false;
+  announceSweep(false);
   state.elapsed = seconds();
   buttons();
   return true;

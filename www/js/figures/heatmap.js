@@ -7,7 +7,7 @@
 import { fitCanvas } from '../play/canvas.js';
 import { PALETTE } from '../play/draw.js';
 import { viridis, diverging, rgb } from './colormap.js';
-import { SPEED_PER_DYN, intensityLabel } from './sweep-grid.js';
+import { intensityLabel } from './sweep-grid.js';
 
 const MINUS = '\u2212';
 const LOOK = {
@@ -149,13 +149,13 @@ export function render(ctx, w, h, dpr, view) {
   const p0 = grid.propulsion[0];
   const dp = (grid.propulsion[n - 1] - p0) / (n - 1);
   const xOf = (p) => left + ((p - p0) / dp + 0.5) * cw;
-  const vLo = Math.max(0, (p0 - dp / 2) * SPEED_PER_DYN);
-  const vHi = (grid.propulsion[n - 1] + dp / 2) * SPEED_PER_DYN;
+  const vLo = Math.max(0, (p0 - dp / 2) * grid.speedPerDyn);
+  const vHi = (grid.propulsion[n - 1] + dp / 2) * grid.speedPerDyn;
   const xTicks = niceTicks(vLo, vHi, Math.max(2, Math.min(10, Math.round(pw / (f * 6)))));
   ctx.fillStyle = P.text;
   ctx.textAlign = 'center';
   for (const v of xTicks.ticks) {
-    const x = snap(xOf(v / SPEED_PER_DYN));
+    const x = snap(xOf(v / grid.speedPerDyn));
     if (x < left - 0.5 || x > left + pw + 0.5) continue;
     ctx.fillRect(x - 0.5, top + ph, 1, 6);
     ctx.fillText(tickText(v, xTicks.step), x, top + ph + 8 + f * 0.6);

@@ -1,20 +1,15 @@
 // The paper's sweep grids: propulsion (x) against one strategy's intensity, or a pair's t (y),
-// with the pair's signs alike (the paper's Fig. 9) or opposed (antagonistic configurations),
-// cut into columns of cells that share propulsion and axial shift (one sweepGroup call each,
-// so one warm-up each); the CSV of the results; texts that say what a grid and a cell are.
+// with the pair's signs alike (the paper's Fig. 9) or opposed (antagonistic configurations). The
+// grid itself is the model's (panelPlan: the cells of `quadturn figures`' panels, index for
+// index), computed column by column (panelColumn: cells that share propulsion and axial shift,
+// one warm-up each); its CSV is the CLI's (panelCsv). Here: texts that say what a grid and a
+// cell are.
 
-export const SPEED_PER_DYN = 0.0297; // cm/s per dyn: the paper's speed ≈ 0.0297 × propulsion
-export const PROPULSION_RANGE = [34, 1350]; // dyn, about 1 to 40 cm/s
+import { panelPlan, panelCsv } from '../../pkg/quadturn.js';
+
 export const STRATEGY_NAMES = ['bending', 'lateral-force', 'lateral-shift'];
-export const CSV_HEADER = 'propulsion,bending,lateral_force,lateral_shift,axial_shift,stable,failure,speed,curvature,duty_ratio_fore,duty_ratio_hind';
 
 const MINUS = '\u2212';
-
-/** n evenly spaced values from a to b inclusive, the last exactly b (as the Rust sweep's). */
-export function linspace(a, b, n) {
-  if (n === 1) return [a];
-  return Array.from({ length: n }, (_, i) => (i === n - 1 ? b : a + ((b - a) * i) / (n - 1)));
-}
 
 /** A number for people: fixed digits, a real minus sign, "–" for none. */
 export function fmt(x, digits, unit = '') {
@@ -49,56 +44,31 @@ export function parseKind(kind) {
 
 /**
  * The grid for a kind (see parseKind), a resolution n (n × n cells), an axial shift (cm) and,
- * for pairs, s. `table` is the model's strategies().
+ * for pairs, s, as the model plans it. `table` is the model's strategies().
  */
 export function makeGrid({ kind, n, axialShift, s }, table) {
   const parsed = parseKind(kind);
   const strategies = parsed?.names.map((name) => table.find((t) => t.name === name));
   if (!parsed || strategies.some((x) => !x)) throw new Error(`unknown strategy or pair "${kind}"`);
-  const { names, pair, opposed } = parsed;
-  const propulsion = linspace(PROPULSION_RANGE[0], PROPULSION_RANGE[1], n);
-  const intensity = linspace(0, pair ? 1 : strategies[0].max, n);
-  // The magnitudes of a cell, computed as the CLI's sweep does (t s Max1 and t (1 - s) Max2;
-  // opposed, the second negative, + 0 making a zero 0 rather than -0 as the CLI's cells do).
-  const second = (x) => (opposed ? -(x * (1 - s) * strategies[1].max) + 0 : x * (1 - s) * strategies[1].max);
-  const magnitudes = (x) => (pair
-    ? { [names[0]]: x * s * strategies[0].max, [names[1]]: second(x) }
-    : { [names[0]]: x });
-  const columns = propulsion.map((p) => ({
-    base: { propulsion: p, 'axial-shift': axialShift },
-    cells: intensity.map(magnitudes),
-  }));
-  return { kind, names, strategies, pair, opposed, n, axialShift, s: pair ? s : null, propulsion, intensity, columns };
+  const request = { kind, n, axialShift, ...(parsed.pair ? { s } : {}) };
+  const plan = panelPlan(request);
+  return {
+    ...parsed, kind, strategies, n, axialShift, s: plan.s ?? null, request,
+    propulsion: plan.propulsion, intensity: plan.intensity, speedPerDyn: plan.speedPerDyn, cells: plan.columns,
+  };
 }
 
 /** A cell's controls as the live model takes them (names as the CLI flags; positive = left). */
 export function cellControls(grid, col, row) {
   const c = { propulsion: grid.propulsion[col], bending: 0, 'lateral-force': 0, 'lateral-shift': 0, 'axial-shift': grid.axialShift };
-  return { ...c, ...grid.columns[col].cells[row] };
+  return { ...c, ...grid.cells[col][row] };
 }
 
-const csvNumber = (x) => (x === null || x === undefined || !Number.isFinite(x) ? '' : String(x));
-
-/** The computed cells as CSV, ordered by column (propulsion) then row (intensity), never by arrival. */
+/** The computed cells as the CSV `quadturn sweep` writes for the same grid (its identity line,
+ * the header, rows in cell order); a complete grid merges like a sweep's file. */
 export function toCsv(grid, results) {
-  const lines = [CSV_HEADER];
-  for (let col = 0; col < grid.n; col++) {
-    const column = results[col];
-    if (!column) continue;
-    column.forEach((r, row) => {
-      const own = cellControls(grid, col, row);
-      const c = r.cell?.controls ?? {
-        propulsion: own.propulsion, bending: own.bending, lateral_force: own['lateral-force'],
-        lateral_shift: own['lateral-shift'], axial_shift: own['axial-shift'],
-      };
-      lines.push([
-        csvNumber(c.propulsion), csvNumber(c.bending), csvNumber(c.lateral_force), csvNumber(c.lateral_shift),
-        csvNumber(c.axial_shift), String(Boolean(r.stable)), r.failure ?? '', csvNumber(r.speed),
-        csvNumber(r.curvature), csvNumber(r.duty_ratio_fore), csvNumber(r.duty_ratio_hind),
-      ].join(','));
-    });
-  }
-  return lines.join('\n') + '\n';
+  const rows = results.filter(Boolean).flatMap((column) => column.map((r) => r.row));
+  return panelCsv(grid.request, rows);
 }
 
 /** "Lateral force", "Body bending + lateral force" or "Lateral force against lateral shift". */
@@ -130,7 +100,7 @@ export function describe(grid, results) {
   }
   const total = grid.n * grid.n;
   const [a, b] = grid.strategies;
-  const [p0, p1] = PROPULSION_RANGE;
+  const [p0, p1] = [grid.propulsion[0], grid.propulsion[grid.propulsion.length - 1]];
   let what = `${a.title}, 0 to ${a.max} ${a.unit}`;
   if (grid.opposed) {
     what = `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = +t·s·${a.max} ${a.unit}, toward the left; `
@@ -138,7 +108,7 @@ export function describe(grid, results) {
   } else if (grid.pair) {
     what = `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = t·s·${a.max} ${a.unit}, ${b.title.toLowerCase()} = t·(1−s)·${b.max} ${b.unit})`;
   }
-  const speeds = `${fmt(p0 * SPEED_PER_DYN, 1)}–${fmt(p1 * SPEED_PER_DYN, 1)} cm/s`;
+  const speeds = `${fmt(p0 * grid.speedPerDyn, 1)}–${fmt(p1 * grid.speedPerDyn, 1)} cm/s`;
   const count = computed === total
     ? `${stable} of ${total} cells stable`
     : `${computed} of ${total} cells computed, ${stable} stable`;
@@ -150,7 +120,7 @@ export function cellText(grid, col, row, result) {
   const c = cellControls(grid, col, row);
   const parts = [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`];
   if (result?.stable && Number.isFinite(result.speed)) parts.push(`speed ${fmt(result.speed, 2, 'cm/s')} (measured)`);
-  else parts.push(`speed ≈ ${fmt(c.propulsion * SPEED_PER_DYN, 1, 'cm/s')} (0.0297 × propulsion)`);
+  else parts.push(`speed ≈ ${fmt(c.propulsion * grid.speedPerDyn, 1, 'cm/s')} (${grid.speedPerDyn} × propulsion)`);
   // Opposed, each magnitude says its side too: the sign is the point of the configuration.
   const towards = (v) => (grid.opposed && side(v) ? ` ${side(v)}` : '');
   const magnitudes = grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}${towards(c[st.name])}`);

@@ -58,15 +58,15 @@ export class SweepPool {
   }
 
   /**
-   * Compute `columns` ([{base, cells}]); onColumn(index, results, ms) as each arrives. Resolves
-   * when all are done; rejects with the first error (a worker's message, with .col) or, after
-   * terminate(), with an Error whose .cancelled is true.
+   * Compute the `count` columns of the panel `request` (see panelPlan); onColumn(index,
+   * results, ms) as each arrives. Resolves when all are done; rejects with the first error (a
+   * worker's message, with .col) or, after terminate(), with an Error whose .cancelled is true.
    */
-  async run(columns, onColumn) {
+  async run(request, count, onColumn) {
     if (this.job) throw new Error('the pool is already running a sweep');
     await this.start();
     return new Promise((resolve, reject) => {
-      this.job = { columns, onColumn, resolve, reject, next: 0, busy: new Set() };
+      this.job = { request, count, onColumn, resolve, reject, next: 0, busy: new Set() };
       for (const w of this.workers) this.feed(w);
     });
   }
@@ -74,10 +74,10 @@ export class SweepPool {
   feed(w) {
     const j = this.job;
     if (!j) return;
-    if (j.next < j.columns.length) {
+    if (j.next < j.count) {
       const col = j.next++;
       j.busy.add(w);
-      w.postMessage({ type: 'column', col, base: j.columns[col].base, cells: j.columns[col].cells });
+      w.postMessage({ type: 'column', col, request: j.request });
     } else if (j.busy.size === 0) {
       this.job = null;
       j.resolve();

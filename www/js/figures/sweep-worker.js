@@ -1,10 +1,10 @@
-// A sweep worker: its own instance of the model, computing whole columns of a grid (cells that
+// A sweep worker: its own instance of the model, computing whole columns of a panel (cells that
 // share propulsion and axial shift, so one warm-up each) and posting each column's results back.
 // Messages in: {type: 'init', module?} (a compiled WebAssembly.Module, else the worker fetches
-// the wasm itself), then {type: 'column', col, base, cells}. Out: {type: 'column', col, results,
-// ms} or {type: 'error', col, message}; nothing thrown here is lost.
+// the wasm itself), then {type: 'column', col, request} (the panel, see panelPlan). Out:
+// {type: 'column', col, results, ms} or {type: 'error', col, message}; nothing thrown here is lost.
 
-import init, { sweepGroup } from '../../pkg/quadturn.js';
+import init, { panelColumn } from '../../pkg/quadturn.js';
 
 let ready = null;
 
@@ -24,7 +24,7 @@ self.onmessage = async (e) => {
   try {
     await (ready ?? start());
     const t0 = performance.now();
-    const results = sweepGroup(m.base, m.cells);
+    const results = panelColumn(m.request, m.col);
     self.postMessage({ type: 'column', col: m.col, results, ms: performance.now() - t0 });
   } catch (err) {
     self.postMessage({ type: 'error', col: m.col, message: String(err?.message ?? err) });

@@ -13,6 +13,7 @@ export class Loop {
   constructor(hooks) {
     this.hooks = hooks;
     this.playing = true;
+    this.held = false;
     this.speed = 1;
     this.acc = 0;
     this.last = null;
@@ -36,6 +37,13 @@ export class Loop {
     this.setPlaying(!this.playing);
   }
 
+  /** Hold the loop (no model work, no drawing) while something else needs the cores, e.g. a
+   * figure's sweep in the workers; released, it goes on from where it was, with no catch-up. */
+  hold(on) {
+    this.held = on;
+    this.acc = 0;
+  }
+
   /** One integration step, only while paused. */
   step() {
     if (this.playing) return;
@@ -46,6 +54,10 @@ export class Loop {
   frame(now) {
     const real = this.last === null ? 0 : Math.min((now - this.last) / 1000, MAX_FRAME);
     this.last = now;
+    if (this.held) {
+      requestAnimationFrame(this.frame);
+      return;
+    }
     const t0 = performance.now();
     if (this.playing) {
       this.acc += real * this.speed;
