@@ -1,0 +1,24 @@
+"""Shared fixtures: the CLI binary the Python results are compared with, bit for bit."""
+
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="session")
+def cli():
+    """Run `quadturn ARGS...` (target/release/quadturn, or $QUADTURN_CLI); return its stdout."""
+    path = pathlib.Path(os.environ.get("QUADTURN_CLI", REPO / "target" / "release" / "quadturn"))
+    if not path.is_file():
+        pytest.fail(f"the CLI {path} is missing: build it with `cargo build --release --bins` (or set QUADTURN_CLI)")
+
+    def call(*args):
+        out = subprocess.run([str(path), *map(str, args)], capture_output=True, text=True)
+        assert out.returncode == 0, f"quadturn {' '.join(map(str, args))} exited {out.returncode}: {out.stderr}"
+        return out.stdout
+
+    return call

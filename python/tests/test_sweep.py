@@ -1,0 +1,162 @@
+"""quadturn.sweep: the CLI's CSV columns as numpy arrays, value for value."""
+
+import csv
+import io
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import quadturn
+
+
+def cli_csv(cli, tmp_path, *flags):
+    out = tmp_path / "cli.csv"
+    cli("sweep", *flags, "--out", out)
+    return out.read_text()
+
+
+def assert_columns_equal_csv(result, text):
+    """Every column of the CLI's CSV, value for value: numbers exactly, empty as NaN (or None
+    in a text column), true/false as bool."""
+    rows = list(csv.reader(io.StringIO(text)))
+    header, rows = rows[0], rows[1:]
+    assert result.columns == header + ["steady_curvature"]
+    assert len(result) == len(rows)
+    for j, name in enumerate(header):
+        column = result[name]
+        for i, row in enumerate(rows):
+            cell, got = row[j], column[i]
+            if column.dtype == bool:
+                assert cell in ("true", "false") and got == (cell == "true"), (name, i)
+            elif column.dtype == np.float64:
+                assert (cell == "" and np.isnan(got)) or float(cell) == got, (name, i, cell, got)
+            else:
+                assert column.dtype == object and got == (cell or None), (name, i, cell, got)
+
+
+def test_a_strategy_sweep_equals_the_cli_csv(cli, tmp_path):
+    r = quadturn.sweep(strategy="lateral_force", propulsion=(34, 1350, 5), intensity=(0, 500, 4), axial_shift=[0.4, 1])
+    text = cli_csv(cli, tmp_path, "--strategy", "lateral-force", "--propulsion", "34:1350:5", "--intensity", "0:500:4", "--axial-shift", "0.4,1")
+    assert r.to_csv() == text, "the CLI's file, byte for byte"
+    assert_columns_equal_csv(r, text)
+    assert r.label == "lateral-force" and len(r) == 40
+    # Both kinds of cell are in this grid, so the typed columns are tested on both.
+    assert r["stable"].any() and not r["stable"].all()
+    assert r["stable"].dtype == bool and r["failure"].dtype == object and r["speed"].dtype == np.float64
+    assert np.isnan(r["s"]).all(), "a strategy sweep has no s"
+
+
+def test_pair_and_opposed_shards_equal_the_cli_csv(cli, tmp_path):
+    for kind, flag in (("pair", "--pair"), ("opposed", "--opposed")):
+        r = quadturn.sweep(**{kind: ("bending", "lateral-force")}, propulsion=(200, 900, 3), t=(0, 1, 3), s=(0, 1, 3), axial_shift=1, shard=(2, 3))
+        text = cli_csv(cli, tmp_path, flag, "bending+lateral-force", "--propulsion", "200:900:3", "--t", "0:1:3", "--s", "0:1:3", "--axial-shift", "1", "--shard", "2/3")
+        assert r.to_csv() == text
+        assert_columns_equal_csv(r, text)
+        assert (r["cell"] % 3 == 1).all()
+
+
+def test_each_cell_is_its_own_run():
+    r = quadturn.sweep(strategy="bending", propulsion=(150, 600, 2), intensity=(0, 1, 3), axial_shift=1)
+    for i in range(len(r)):
+        one = quadturn.run(r["propulsion"][i], bending=r["bending"][i], axial_shift=r["axial_shift"][i])
+        assert r["stable"][i] == one["stable"]
+        k = one["steady_curvature"]
+        assert (k is None and np.isnan(r["steady_curvature"][i])) or r["steady_curvature"][i] == k
+        assert (one["curvature"] is None and np.isnan(r["curvature"][i])) or r["curvature"][i] == one["curvature"]
+
+
+def test_ranges_take_tuples_numbers_and_the_cli_text():
+    a = quadturn.sweep(strategy="lateral-shift", propulsion=(600, 900, 2), intensity="0:0.5:2", axial_shift=0.4)
+    b = quadturn.sweep(strategy="lateral_shift", propulsion=[600.0, 900, np.int64(2)], intensity=(0, 0.5, 2), axial_shift=[0.4])
+    assert a.to_csv() == b.to_csv()
+    one = quadturn.sweep(strategy="lateral_shift", propulsion=900, intensity=0.5, axial_shift=0.4)
+    assert len(one) == 1 and one["propulsion"][0] == 900 and one["intensity"][0] == 0.5
+
+
+def test_to_pandas_gives_the_columns_or_says_what_it_needs():
+    r = quadturn.sweep(strategy="bending", propulsion=(300, 600, 2), intensity=(0, 0.5, 2), axial_shift=1)
+    try:
+        import pandas
+    except ImportError:
+        with pytest.raises(ImportError, match="needs pandas"):
+            r.to_pandas()
+        return
+    df = r.to_pandas()
+    assert list(df.columns) == r.columns and len(df) == len(r)
+    assert (df["curvature"].to_numpy() == r["curvature"]).all()
+    assert isinstance(df, pandas.DataFrame)
+
+
+def test_the_gil_is_released_while_a_sweep_runs():
+    done = threading.Event()
+    result = {}
+
+    def work():
+        result["r"] = quadturn.sweep(strategy="lateral_force", propulsion=(34, 60, 4), intensity=(0, 500, 4), axial_shift=[0.5, 1])
+        done.set()
+
+    thread = threading.Thread(target=work)
+    start = time.perf_counter()
+    thread.start()
+    ticks = 0
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    thread.join()
+    elapsed = time.perf_counter() - start
+    assert elapsed > 0.05, "the sweep is long enough to tell"
+    # Holding the GIL, the sweep would leave this thread no turn until it ends.
+    assert ticks > 10, (ticks, elapsed)
+    assert len(result["r"]) == 32
+
+
+def test_the_thread_count_does_not_change_a_bit(tmp_path):
+    code = (
+        "import quadturn, sys\n"
+        "sys.stdout.write(quadturn.sweep(strategy='lateral_force', propulsion=(300, 700, 3), intensity=(0, 300, 3), axial_shift=1).to_csv())\n"
+    )
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ, "RAYON_NUM_THREADS": n}, check=True).stdout for n in ("1", "2")]
+    assert runs[0] == runs[1] and runs[0].count("\n") == 10
+
+
+BAD = [
+    (dict(strategy="twist"), "invalid strategy = 'twist': valid range is one of bending, lateral_force, lateral_shift"),
+    (dict(pair="bending+bending", t=(0, 1, 2), s=(0, 1, 2)), "invalid pair = 'bending+bending': valid range is two different strategies joined by + (bending+lateral_force), or a pair of names"),
+    (dict(opposed=("bending",), t=(0, 1, 2), s=(0, 1, 2)), "invalid opposed = ('bending',): valid range is two different strategies joined by + (bending+lateral_force), or a pair of names"),
+    (dict(strategy="bending", pair="bending+lateral_force"), "give one of strategy, pair and opposed, not several"),
+    (dict(), "missing strategy, pair or opposed: valid range is one of bending, lateral_force, lateral_shift, or two joined by + such as bending+lateral_force"),
+    (dict(strategy="bending", propulsion=(34, 1350, 0)), "invalid propulsion = (34, 1350, 0): valid range is (A, B, N), N values from A to B inclusive, N from 1 to 1000 (or one number, or the CLI's text 'A:B:N')"),
+    (dict(strategy="bending", propulsion=(34, float("nan"), 3)), "invalid propulsion = (34, nan, 3): valid range is (A, B, N), N values from A to B inclusive, N from 1 to 1000 (or one number, or the CLI's text 'A:B:N')"),
+    (dict(strategy="bending", propulsion=(34, 1350, 3.5)), "invalid propulsion = (34, 1350, 3.5): valid range is (A, B, N), N values from A to B inclusive, N from 1 to 1000 (or one number, or the CLI's text 'A:B:N')"),
+    (dict(strategy="bending", propulsion="34:1350"), "invalid propulsion = '34:1350': valid range is (A, B, N), N values from A to B inclusive, N from 1 to 1000 (or one number, or the CLI's text 'A:B:N')"),
+    (dict(strategy="bending", propulsion=(1, 100, 3)), "invalid propulsion = 1: valid range is [10, 2000] dyn"),
+    (dict(strategy="bending", intensity=(0, 3, 2)), "invalid bending = 3: valid range is [-2, 2] rad"),
+    (dict(strategy="bending", t=(0, 1, 2)), "t = (0, 1, 2) is for pair and opposed sweeps; a strategy sweep takes intensity"),
+    (dict(pair="bending+lateral_force", intensity=(0, 1, 2)), "intensity = (0, 1, 2) is for strategy sweeps; a pair or opposed sweep takes t and s"),
+    (dict(pair="bending+lateral_force", t=(0, 1.5, 2), s=(0, 1, 2)), "invalid t = 1.5: valid range is [0, 1]"),
+    (dict(strategy="bending", axial_shift=None), "missing axial_shift: valid range is one number or a sequence of numbers in [0, 2] cm"),
+    (dict(strategy="bending", axial_shift=[0, 3]), "invalid axial_shift = 3: valid range is [0, 2] cm"),
+    (dict(strategy="bending", axial_shift=[]), "invalid axial_shift = []: valid range is one number or a sequence of numbers in [0, 2] cm"),
+    (dict(strategy="bending", shard=(3, 2)), "invalid shard = (3, 2): valid range is (K, N) or 'K/N' with 1 <= K <= N"),
+    (dict(strategy="bending", shard="1of2"), "invalid shard = '1of2': valid range is (K, N) or 'K/N' with 1 <= K <= N"),
+    (dict(strategy="bending", mass=500), "invalid mass = 500: valid range is [5, 100] g"),
+]
+
+
+@pytest.mark.parametrize("kwargs,message", BAD)
+def test_bad_input_names_parameter_value_and_range(kwargs, message):
+    grid = dict(propulsion=(300, 600, 2), intensity=(0, 1, 2), axial_shift=1)
+    grid = {k: v for k, v in grid.items() if not (k == "intensity" and ("pair" in kwargs or "opposed" in kwargs))}
+    with pytest.raises(ValueError) as e:
+        quadturn.sweep(**{**grid, **kwargs})
+    assert str(e.value) == message
+
+
+def test_controls_are_swept_not_options():
+    with pytest.raises(ValueError, match=r"^'bending' is a control, set by the sweep itself: valid names are length, height, .*, bending_com$"):
+        quadturn.sweep(strategy="lateral_force", propulsion=(300, 600, 2), intensity=(0, 100, 2), axial_shift=1, bending=0.5)
