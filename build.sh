@@ -2,7 +2,7 @@
 # quadturn's one entry point. Installs what it needs when it is missing.
 #   ./build.sh          build the CLI (target/release/quadturn) and the web page (dist/)
 #   ./build.sh serve    build, then serve dist/ on 127.0.0.1 (PORT, default 8000)
-#   ./build.sh test     the whole test suite: native, wasm (Node), and the page in headless Chromium
+#   ./build.sh test     the whole test suite: native, Python, wasm (Node), and the page in headless Chromium
 #   ./build.sh bench    the benchmarks
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -57,6 +57,34 @@ need_chromium() {
     fi
 }
 
+# A Python with venv and pip (the machine's CPython 3.11; Debian's python3-venv otherwise).
+need_python() {
+    if ! python3 -m venv --help >/dev/null 2>&1 || ! python3 -m ensurepip --version >/dev/null 2>&1; then
+        say "installing Debian's python3-venv"
+        apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv >/dev/null
+    fi
+}
+
+# The Python package (python/): a venv under target/ with pytest and numpy from PyPI, the wheel
+# built as `pip install ./python` builds it (maturin from PyPI, in pip's build isolation), then
+# its tests, which compare it with target/release/quadturn bit for bit.
+test_python() {
+    need_python
+    local venv=target/python-venv
+    [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check pytest numpy
+    rm -rf target/wheels
+    # Its own target directory: PyO3 and numpy widen the features of shared dependencies (syn,
+    # num-traits), so building it in target/release would rebuild the CLI's crate each time.
+    CARGO_TARGET_DIR="$PWD/target/python" \
+        "$venv/bin/python" -m pip wheel -q --disable-pip-version-check --no-deps -w target/wheels ./python
+    local wheel
+    wheel=$(ls target/wheels/quadturn-*.whl)
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check --force-reinstall --no-deps "$wheel"
+    say "$(basename "$wheel"): $(wc -c < "$wheel") bytes"
+    "$venv/bin/python" -m pytest -q python/tests
+}
+
 # dist/: the page and the wasm package, a folder any static host can serve as it is.
 build_web() {
     need_wasm_target
@@ -86,10 +114,12 @@ case "${1:-build}" in
         need_lint_tools
         # The house rules first: formatting (rustfmt.toml) and lints, native and wasm.
         cargo fmt --check
-        cargo clippy --release --all-targets -- -D warnings
+        cargo clippy --release --workspace --all-targets -- -D warnings
         cargo clippy --profile wasm --lib --tests --target wasm32-unknown-unknown -- -D warnings
         cargo test --release --lib --bins --tests --examples
         cargo test --release --doc
+        cargo build --release --bins
+        test_python
         build_web
         need_wasm_pack
         need_wasm_bindgen
