@@ -88,7 +88,15 @@ def test_to_pandas_gives_the_columns_or_says_what_it_needs():
         return
     df = r.to_pandas()
     assert list(df.columns) == r.columns and len(df) == len(r)
-    assert (df["curvature"].to_numpy() == r["curvature"]).all()
+    for name in r.columns:
+        if r[name].dtype == object:
+            # pandas keeps text as its string dtype, missing values as its NA.
+            missing = np.array([v is None for v in r[name]])
+            assert (df[name].isna().to_numpy() == missing).all()
+            assert list(df[name][~missing]) == list(r[name][~missing])
+        else:
+            np.testing.assert_array_equal(df[name].to_numpy(), r[name])
+            assert df[name].dtype == r[name].dtype
     assert isinstance(df, pandas.DataFrame)
 
 
