@@ -7,6 +7,7 @@ use crate::convert::{given_text, invalid, number, params_from, py_name, value_er
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use quadturn::experiments::sweep::{self, Kind, Strategy, SweepSpec, RANGE_FORM};
+use quadturn::experiments::sweep_file;
 use quadturn::model::params::{spec, ParamId};
 
 /// A range as Python takes it, for error messages: the CLI's form with a tuple for `A:B:N`.
@@ -170,5 +171,6 @@ pub fn run_sweep<'py>(
     let spec = SweepSpec { kind, propulsion, intensity, s: weights, axial_shift: axial, base: base.params };
     spec.validate().map_err(|e| base.error(e))?;
     let results = py.detach(|| sweep::run(&spec, shard, &|_, _| {})).map_err(|e| base.error(e))?;
-    Ok((spec.kind.label(), columns(py, &results)?, sweep::to_csv(&results)))
+    // The file `quadturn sweep` writes for this grid and shard: identity line, header, rows.
+    Ok((spec.kind.label(), columns(py, &results)?, sweep_file::render(&spec, shard, &results, false)))
 }

@@ -23,7 +23,9 @@ def cli_csv(cli, tmp_path, *flags):
 def assert_columns_equal_csv(result, text):
     """Every column of the CLI's CSV, value for value: numbers exactly, empty as NaN (or None
     in a text column), true/false as bool."""
-    rows = list(csv.reader(io.StringIO(text)))
+    # The file's first line says which sweep and shard it holds (a comment, then the header).
+    assert text.startswith("# quadturn-sweep version=")
+    rows = list(csv.reader(io.StringIO(text.split("\n", 1)[1])))
     header, rows = rows[0], rows[1:]
     assert result.columns == header + ["steady_curvature"]
     assert len(result) == len(rows)

@@ -215,7 +215,9 @@ class SweepResult:
 
     def to_csv(self, path: Optional[str] = None) -> str:
         """The CLI's CSV text for these cells (``quadturn sweep --out FILE.csv`` writes the same
-        bytes), without ``steady_curvature``; written to ``path`` too if given."""
+        bytes): the identity line (``# quadturn-sweep ... shard=K/N ...``, so shards merge with
+        ``quadturn merge``), the header, one row per cell, without ``steady_curvature``; written
+        to ``path`` too if given. ``pandas.read_csv(path, comment="#")`` reads it."""
         if path is not None:
             with open(path, "w", encoding="utf-8", newline="") as f:
                 f.write(self._csv)
