@@ -131,7 +131,8 @@ def test_the_thread_count_does_not_change_a_bit(tmp_path):
         "sys.stdout.write(quadturn.sweep(strategy='lateral_force', propulsion=(300, 700, 3), intensity=(0, 300, 3), axial_shift=1).to_csv())\n"
     )
     runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ, "RAYON_NUM_THREADS": n}, check=True).stdout for n in ("1", "2")]
-    assert runs[0] == runs[1] and runs[0].count("\n") == 10
+    # The identity line, the header, nine rows.
+    assert runs[0] == runs[1] and runs[0].count("\n") == 11
 
 
 BAD = [
