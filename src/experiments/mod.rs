@@ -8,5 +8,6 @@ pub mod colour;
 pub mod figures;
 pub mod panels;
 pub mod presets;
+pub mod scaling;
 pub mod sweep;
 pub mod sweep_file;

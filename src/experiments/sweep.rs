@@ -160,8 +160,10 @@ pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
 
 impl SweepSpec {
     /// Every cell, in the stable order: axial shift, propulsion, s, intensity (innermost).
-    /// Cells of one (axial shift, propulsion) pair are contiguous: they share a warm-up.
+    /// Cells of one (axial shift, propulsion) pair are contiguous: they share a warm-up. A pair's
+    /// maxima are the paper's for the base body (`Strategy::max_for`).
     pub fn cells(&self) -> Vec<Cell> {
+        let body = &self.base.body;
         let weights: Vec<Option<f64>> = match self.kind {
             Kind::Single(_) => vec![None],
             Kind::Pair(..) | Kind::Opposed(..) => self.s.iter().map(|&s| Some(s)).collect(),
@@ -175,14 +177,14 @@ impl SweepSpec {
                         match (self.kind, w) {
                             (Kind::Single(st), _) => st.apply(&mut c, x),
                             (Kind::Pair(p, q), Some(s)) => {
-                                p.apply(&mut c, x * s * p.max());
-                                q.apply(&mut c, x * (1.0 - s) * q.max());
+                                p.apply(&mut c, x * s * p.max_for(body));
+                                q.apply(&mut c, x * (1.0 - s) * q.max_for(body));
                             }
                             (Kind::Opposed(p, q), Some(s)) => {
-                                p.apply(&mut c, x * s * p.max());
+                                p.apply(&mut c, x * s * p.max_for(body));
                                 // + 0.0 turns the -0 of s = 1 or t = 0 into 0: a CSV row
                                 // must not say "-0", which reads as a right turn.
-                                q.apply(&mut c, -(x * (1.0 - s) * q.max()) + 0.0);
+                                q.apply(&mut c, -(x * (1.0 - s) * q.max_for(body)) + 0.0);
                             }
                             (Kind::Pair(..) | Kind::Opposed(..), None) => {}
                         }

@@ -174,6 +174,22 @@ pub enum Group {
     Numerics,
 }
 
+/// How a control's valid range follows the body: the table's range is that of Table 1's body
+/// (the page's sliders), and a larger or smaller body scales it, so that a propulsion of so
+/// many body weights or a shift of so many half widths is valid at any size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scaling {
+    /// The same range for every body.
+    Fixed,
+    /// With the body's weight m g.
+    Weight,
+    /// With the half width h.
+    HalfWidth,
+    /// With the maximal limb displacement D.
+    MaxDisplacement,
+}
+
 /// One row of the parameter table.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct ParamSpec {
@@ -193,6 +209,8 @@ pub struct ParamSpec {
     /// A suggested slider step.
     pub step: f64,
     pub group: Group,
+    /// How the range scales with the body (`Fixed` for the body's own parameters).
+    pub scaling: Scaling,
     pub doc: &'static str,
 }
 
@@ -220,8 +238,14 @@ const fn row(
         max_exclusive: false,
         step,
         group,
+        scaling: Scaling::Fixed,
         doc,
     }
+}
+
+const fn scaled(mut s: ParamSpec, scaling: Scaling) -> ParamSpec {
+    s.scaling = scaling;
+    s
 }
 
 const fn open(mut s: ParamSpec, min_exclusive: bool, max_exclusive: bool) -> ParamSpec {
@@ -235,29 +259,30 @@ use Group::{Body as B, Controls as C, Numerics as N};
 /// The parameter table. Controls first, in the order the paper introduces them.
 #[rustfmt::skip]
 pub const TABLE: &[ParamSpec] = &[
-    row(ParamId::Propulsion, "propulsion", "F0", "dyn", 330.0, (10.0, 2000.0), 10.0, C,
-        "propulsion force of each limb in stance; sets the speed (about 0.03 cm/s per dyn)"),
+    scaled(row(ParamId::Propulsion, "propulsion", "F0", "dyn", 330.0, (10.0, 2000.0), 10.0, C,
+        "propulsion force of each limb in stance; sets the speed (about 0.03 cm/s per dyn)"), Scaling::Weight),
     row(ParamId::Bending, "bending", "delta", "rad", 0.0, (-2.0, 2.0), 0.05, C,
         "body bending: front segment turned by +delta/2, rear by -delta/2; positive turns left"),
-    row(ParamId::LateralForce, "lateral-force", "F_lat", "dyn", 0.0, (-500.0, 500.0), 10.0, C,
-        "lateral force on each stance forelimb, perpendicular to the body axis; positive pushes left"),
-    open(row(ParamId::LateralShift, "lateral-shift", "s", "cm", 0.0, (-1.0, 1.0), 0.02, C,
+    scaled(row(ParamId::LateralForce, "lateral-force", "F_lat", "dyn", 0.0, (-500.0, 500.0), 10.0, C,
+        "lateral force on each stance forelimb, perpendicular to the body axis; positive pushes left"), Scaling::Weight),
+    scaled(open(row(ParamId::LateralShift, "lateral-shift", "s", "cm", 0.0, (-1.0, 1.0), 0.02, C,
         "lateral shift of touchdown: left limbs to h-s, right to h+s; positive turns left; |s| < h"),
-        true, true),
-    row(ParamId::AxialShift, "axial-shift", "a", "cm", 0.0, (0.0, 2.0), 0.05, C,
-        "posterior shift of every touchdown (stride control); forelimb D is reduced by a"),
-    row(ParamId::Length, "length", "L", "cm", 10.0, (4.0, 20.0), 0.5, B, "body length"),
-    row(ParamId::Height, "height", "H", "cm", 3.0, (1.0, 6.0), 0.1, B, "COM height"),
-    row(ParamId::HalfWidth, "half-width", "h", "cm", 1.0, (0.3, 3.0), 0.1, B,
+        true, true), Scaling::HalfWidth),
+    scaled(row(ParamId::AxialShift, "axial-shift", "a", "cm", 0.0, (0.0, 2.0), 0.05, C,
+        "posterior shift of every touchdown (stride control); forelimb D is reduced by a"), Scaling::MaxDisplacement),
+    // The body's ranges span shrews to cats, for the scaling study (docs/SCALING.md).
+    row(ParamId::Length, "length", "L", "cm", 10.0, (2.0, 100.0), 0.5, B, "body length"),
+    row(ParamId::Height, "height", "H", "cm", 3.0, (0.5, 30.0), 0.1, B, "COM height"),
+    row(ParamId::HalfWidth, "half-width", "h", "cm", 1.0, (0.1, 15.0), 0.1, B,
         "lateral distance of shoulders and hips from the body axis"),
-    row(ParamId::MaxDisplacement, "max-displacement", "D", "cm", 5.0, (2.0, 10.0), 0.1, B,
+    row(ParamId::MaxDisplacement, "max-displacement", "D", "cm", 5.0, (1.0, 50.0), 0.1, B,
         "maximal limb displacement in stance"),
-    row(ParamId::Mass, "mass", "m", "g", 25.0, (5.0, 100.0), 1.0, B, "body mass"),
-    row(ParamId::Friction, "friction", "lambda", "g/s", 100.0, (10.0, 500.0), 5.0, B,
+    row(ParamId::Mass, "mass", "m", "g", 25.0, (5.0, 5000.0), 1.0, B, "body mass"),
+    row(ParamId::Friction, "friction", "lambda", "g/s", 100.0, (1.0, 100000.0), 5.0, B,
         "viscous friction coefficient (translation; rotation uses lambda I / m)"),
     row(ParamId::Gravity, "gravity", "g", "cm/s^2", 1000.0, (100.0, 3000.0), 10.0, B,
         "gravitational acceleration"),
-    row(ParamId::Dt, "dt", "dt", "s", 0.002, (1e-5, 0.005), 1e-4, N,
+    row(ParamId::Dt, "dt", "dt", "s", 0.002, (1e-5, 0.01), 1e-4, N,
         "integration step (RK4; events located inside the step)"),
 ];
 
@@ -273,26 +298,63 @@ pub fn spec_by_name(name: &str) -> Option<&'static ParamSpec> {
 }
 
 impl ParamSpec {
-    /// The valid range as text, e.g. `[10, 2000] dyn` or `(-1, 1) cm`.
+    /// The factor this row's range is scaled by for `body`: exactly 1 for Table 1's body.
+    pub fn factor(&self, body: &Body) -> f64 {
+        let t = Body::default();
+        match self.scaling {
+            Scaling::Fixed => 1.0,
+            Scaling::Weight => (body.mass * body.gravity) / (t.mass * t.gravity),
+            Scaling::HalfWidth => body.half_width / t.half_width,
+            Scaling::MaxDisplacement => body.max_displacement / t.max_displacement,
+        }
+    }
+
+    /// The valid range for `body` (the table's for Table 1's body).
+    pub fn range_for(&self, body: &Body) -> (f64, f64) {
+        let k = self.factor(body);
+        (self.min * k, self.max * k)
+    }
+
+    /// The valid range as text, e.g. `[10, 2000] dyn` or `(-1, 1) cm`: Table 1's body's.
     pub fn range_text(&self) -> String {
+        self.range_text_for(&Body::default())
+    }
+
+    /// The valid range for `body` as text; a scaled one says so.
+    pub fn range_text_for(&self, body: &Body) -> String {
+        let (min, max) = self.range_for(body);
+        let k = self.factor(body);
+        let scaled = match self.scaling {
+            _ if k == 1.0 => "",
+            Scaling::Fixed => "",
+            Scaling::Weight => " (for this body's weight)",
+            Scaling::HalfWidth => " (for this body's half width)",
+            Scaling::MaxDisplacement => " (for this body's D)",
+        };
         format!(
-            "{}{}, {}{} {}",
+            "{}{}, {}{} {}{scaled}",
             if self.min_exclusive { '(' } else { '[' },
-            fmt_num(self.min),
-            fmt_num(self.max),
+            fmt_num(min),
+            fmt_num(max),
             if self.max_exclusive { ')' } else { ']' },
             self.unit
         )
     }
 
-    /// Check a value against this row's range.
+    /// Check a value against this row's range for Table 1's body.
     pub fn check(&self, value: f64) -> Result<(), ParamError> {
-        let low_ok = if self.min_exclusive { value > self.min } else { value >= self.min };
-        let high_ok = if self.max_exclusive { value < self.max } else { value <= self.max };
+        self.check_for(value, &Body::default())
+    }
+
+    /// Check a value against this row's range for `body`.
+    pub fn check_for(&self, value: f64, body: &Body) -> Result<(), ParamError> {
+        let (min, max) = self.range_for(body);
+        let low_ok = if self.min_exclusive { value > min } else { value >= min };
+        let high_ok = if self.max_exclusive { value < max } else { value <= max };
         if value.is_finite() && low_ok && high_ok {
             Ok(())
         } else {
-            Err(ParamError::new(self.name, value, self.range_text()))
+            Err(ParamError::new(self.name, value, self.range_text_for(body)))
         }
     }
 }
@@ -314,31 +376,22 @@ pub struct ParamError {
     /// The value as given: a number, or text in single quotes.
     pub value: String,
     pub range: String,
-    pub note: Option<String>,
 }
 
 impl ParamError {
     /// A number out of range.
     pub fn new(name: &str, value: f64, range: String) -> Self {
-        ParamError { name: name.to_string(), value: format!("{value}"), range, note: None }
+        ParamError { name: name.to_string(), value: format!("{value}"), range }
     }
     /// Text that is not a valid value (a name, a list, a malformed number), quoted as typed.
     pub fn text(name: &str, text: &str, range: String) -> Self {
-        ParamError { name: name.to_string(), value: format!("'{text}'"), range, note: None }
-    }
-    fn with_note(mut self, note: String) -> Self {
-        self.note = Some(note);
-        self
+        ParamError { name: name.to_string(), value: format!("'{text}'"), range }
     }
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid {} = {}: valid range is {}", self.name, self.value, self.range)?;
-        if let Some(n) = &self.note {
-            write!(f, " ({n})")?;
-        }
-        Ok(())
+        write!(f, "invalid {} = {}: valid range is {}", self.name, self.value, self.range)
     }
 }
 
@@ -388,7 +441,7 @@ impl Params {
 
     /// Check every value against the table, then the limits that depend on other parameters.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for s in TABLE {
+        for s in TABLE.iter().filter(|s| s.group != Group::Controls) {
             s.check(self.get(s.id))?;
         }
         self.controls.validate_against(&self.body)
@@ -396,26 +449,14 @@ impl Params {
 }
 
 impl Controls {
-    /// Check the controls against the table and the body they will drive.
+    /// Check the controls against the table, with the ranges scaled to the body they will drive
+    /// (`Scaling`). The lateral shift's range, |s| < h, keeps an inner limb from crossing the
+    /// midline; the axial shift's, a <= 0.4 D, keeps the forelimb's stance excursion D - a
+    /// positive.
     pub fn validate_against(&self, body: &Body) -> Result<(), ParamError> {
         let p = Params { controls: *self, ..Params::default() };
         for s in TABLE.iter().filter(|s| s.group == Group::Controls) {
-            s.check(p.get(s.id))?;
-        }
-        // Inner limbs sit at h - |s| from the midline: they may not cross it.
-        let h = body.half_width;
-        if self.lateral_shift.abs() >= h {
-            let s = spec(ParamId::LateralShift);
-            return Err(
-                ParamError::new(s.name, self.lateral_shift, format!("(-{h}, {h}) cm")).with_note("|lateral shift| must stay below the half width h".into())
-            );
-        }
-        // The forelimb stance excursion D - a must stay positive.
-        let d = body.max_displacement;
-        if self.axial_shift >= d {
-            let s = spec(ParamId::AxialShift);
-            return Err(ParamError::new(s.name, self.axial_shift, format!("[0, {d}) cm"))
-                .with_note("the axial shift must stay below the maximal limb displacement D".into()));
+            s.check_for(p.get(s.id), body)?;
         }
         Ok(())
     }

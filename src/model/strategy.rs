@@ -1,7 +1,7 @@
 //! The paper's three turning strategies, each as one control of the parameter table, with the
 //! maxima the paper's pair sweeps use (Combining strategies).
 
-use crate::model::params::{spec, Controls, ParamId, Params};
+use crate::model::params::{spec, Body, Controls, ParamId, Params};
 use serde::{Deserialize, Serialize};
 
 /// A turning strategy, with the paper's maximum (Combining strategies: "2 rad for body bending,
@@ -53,6 +53,13 @@ impl Strategy {
             Strategy::LateralShift => 0.99,
         }
     }
+    /// The paper's maximum for `body`: scaled like the control's range (`params::Scaling`), so a
+    /// lateral force of so many body weights or a shift of so many half widths; exactly
+    /// `max()` for Table 1's body.
+    pub fn max_for(self, body: &Body) -> f64 {
+        self.max() * spec(self.id()).factor(body)
+    }
+
     /// This strategy's magnitude in `c`.
     pub fn value(self, c: &Controls) -> f64 {
         Params { controls: *c, ..Params::default() }.get(self.id())
