@@ -387,3 +387,49 @@ fn a_slurm_array_of_concurrent_shards_merges_to_the_unsharded_sweep() {
     let merged = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     assert_eq!(merged, small("slurm-whole.csv", None).1);
 }
+
+#[test]
+fn the_scaling_study_runs_in_shards_and_merges_to_the_unsharded_study() {
+    let root = tmp("scaling");
+    let _ = std::fs::remove_dir_all(&root);
+    let (whole, sharded) = (root.join("whole"), root.join("sharded"));
+    let common = ["scaling", "--rule", "allometric", "--masses", "25,300", "--grid", "4"];
+    let run = |extra: &[&str], out: &Path| {
+        let mut args: Vec<&str> = common.to_vec();
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        let (code, _, err) = quadturn(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        err
+    };
+    let report = run(&[], &whole);
+    assert!(report.contains("allometric rule, 2 masses, "), "{report}");
+    for k in 1..=2 {
+        run(&["--shard", &format!("{k}/2")], &sharded);
+    }
+    // Before every shard is merged, nothing is drawn; then the same study.
+    assert!(!sharded.join("scaling.csv").exists());
+    run(&["--from-shards"], &sharded);
+    for name in ["scaling.csv", "bands.csv", "cells/300g-lateral-shift.json"] {
+        assert_eq!(std::fs::read_to_string(sharded.join(name)).unwrap(), std::fs::read_to_string(whole.join(name)).unwrap(), "{name}");
+    }
+    let bands = std::fs::read_to_string(whole.join("bands.csv")).unwrap();
+    assert_eq!(bands.lines().count(), 1 + 2 * 3, "{bands}");
+    assert!(std::fs::read_to_string(whole.join("README.md")).unwrap().contains("| 300 g |"));
+    // A missing shard is refused when merging.
+    std::fs::remove_file(sharded.join("cells/25g-bending.shard-2-of-2.json")).unwrap();
+    std::fs::remove_file(sharded.join("cells/25g-bending.json")).unwrap();
+    let (code, _, err) = quadturn(&[&common[..], &["--from-shards", "--out", sharded.to_str().unwrap()]].concat());
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("missing shard 2/2"), "{err}");
+    // Bad input is one line with exit code 2.
+    for (args, wanted) in [
+        (vec!["scaling", "--rule", "giant", "--out", "x"], "invalid rule = 'giant': valid range is one of similar, allometric"),
+        (vec!["scaling", "--masses", "25,9000", "--out", "x"], "invalid mass = 9000: valid range is [10, 4000] g"),
+        (vec!["scaling", "--grid", "2", "--out", "x"], "invalid grid = '2': valid range is [4, 60] cells per side"),
+    ] {
+        let (code, _, err) = quadturn(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(wanted), "{err} lacks {wanted}");
+    }
+}

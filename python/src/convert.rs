@@ -131,7 +131,11 @@ pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResu
             let range = spec.range_text();
             let v = number(&key, &value, &range)?;
             parsed.given.push(Given { id: spec.id, key: key.clone(), text: given_text(&value) });
-            spec.check(v).map_err(|e| parsed.error(e))?;
+            // A control's range depends on the body (params::Scaling): checked with the whole
+            // set once every keyword is read.
+            if spec.group != Group::Controls {
+                spec.check(v).map_err(|e| parsed.error(e))?;
+            }
             parsed.params.set(spec.id, v);
         } else if accept != Accept::ControlsOnly && readings::is_reading(&key) {
             let values = readings::values(&py_name(&key)).join(", ");

@@ -88,7 +88,7 @@ BAD = [
         dict(propulsion=330, lateral_shift=0.6, half_width=0.5),
         "invalid lateral_shift = 0.6: valid range is (-0.5, 0.5) cm (|lateral shift| must stay below the half width h)",
     ),
-    (dict(propulsion=330, dt=0.1), "invalid dt = 0.1: valid range is [1e-5, 0.005] s"),
+    (dict(propulsion=330, dt=0.1), "invalid dt = 0.1: valid range is [1e-5, 0.01] s"),
     (dict(propulsion=330, duration=0), "invalid duration = 0: valid range is (0, 100000] s"),
     (dict(propulsion=330, duration="long"), "invalid duration = 'long': valid range is a number in (0, 100000] s"),
     (dict(propulsion=330, bending_frame="twist"), "invalid bending_frame = 'twist': valid range is one of segment, body"),

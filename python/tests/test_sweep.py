@@ -155,7 +155,7 @@ BAD = [
     (dict(strategy="bending", axial_shift=[]), "invalid axial_shift = []: valid range is one number or a sequence of numbers in [0, 2] cm"),
     (dict(strategy="bending", shard=(3, 2)), "invalid shard = (3, 2): valid range is (K, N) or 'K/N' with 1 <= K <= N"),
     (dict(strategy="bending", shard="1of2"), "invalid shard = '1of2': valid range is (K, N) or 'K/N' with 1 <= K <= N"),
-    (dict(strategy="bending", mass=500), "invalid mass = 500: valid range is [5, 100] g"),
+    (dict(strategy="bending", mass=9000), "invalid mass = 9000: valid range is [5, 5000] g"),
 ]
 
 

@@ -99,7 +99,11 @@ pub(crate) fn model_option_names() -> Vec<String> {
 pub(crate) fn apply_model_option(params: &mut Params, name: &str, value: &str) -> Result<bool, UsageError> {
     if let Some(p) = spec_by_name(name).filter(|p| p.name == name) {
         let v = parse_number(p.name, value, &p.range_text())?;
-        p.check(v).map_err(|e| UsageError(e.to_string()))?;
+        // A control's range depends on the body (params::Scaling), which later options may set:
+        // the whole set is validated once parsed.
+        if p.group != Group::Controls {
+            p.check(v).map_err(|e| UsageError(e.to_string()))?;
+        }
         params.set(p.id, v);
         return Ok(true);
     }

@@ -5,6 +5,7 @@
 
 mod args;
 mod run;
+mod scaling;
 mod steer;
 mod sweep;
 
@@ -25,6 +26,7 @@ pub enum Command {
     SteerMap(steer::MapArgs),
     Sequence(steer::SequenceArgs),
     SteerReport(steer::ReportArgs),
+    Scaling(scaling::ScalingArgs),
 }
 
 /// The text of `quadturn --help`.
@@ -44,6 +46,7 @@ pub fn help() -> String {
     let _ = writeln!(s, "  quadturn merge --out FILE SHARD_FILE...");
     let _ = writeln!(s, "  quadturn figures --out DIR [--grid N]");
     s.push_str(&steer::help_usage());
+    s.push_str(scaling::help_usage());
     let _ = writeln!(s, "  quadturn --help");
     let _ = writeln!(s);
     let _ = writeln!(s, "`run` walks straight at the given propulsion, ramps the turning asymmetry in, lets it settle");
@@ -62,6 +65,7 @@ pub fn help() -> String {
     let _ = writeln!(s, "are written whole or not at all.");
     let _ = writeln!(s);
     s.push_str(&steer::help_text());
+    s.push_str(&scaling::help_text());
     let section = |s: &mut String, title: &str, group: Group| {
         let _ = writeln!(s);
         let _ = writeln!(s, "{title}:");
@@ -104,8 +108,9 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         "steer-map" => steer::parse_steer_map(rest).map(Command::SteerMap),
         "sequence" => steer::parse_sequence(rest).map(Command::Sequence),
         "steer-report" => steer::parse_steer_report(rest).map(Command::SteerReport),
+        "scaling" => scaling::parse_scaling(rest).map(Command::Scaling),
         other => Err(UsageError(format!(
-            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, steer-report, help (see quadturn --help)"
+            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, steer-report, scaling, help (see quadturn --help)"
         ))),
     }
 }
@@ -145,6 +150,7 @@ pub fn main(args: &[String]) -> i32 {
         Command::SteerMap(a) => steer::steer_map(&a),
         Command::Sequence(a) => steer::sequence(&a),
         Command::SteerReport(a) => steer::steer_report(&a),
+        Command::Scaling(a) => scaling::scaling(&a),
     }
 }
 

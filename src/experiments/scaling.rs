@@ -2,9 +2,9 @@
 //! Discussion): rules that turn a body mass into a full parameter set from the mouse of Table 1,
 //! and the controls of that body equivalent to a mouse's (docs/SCALING.md).
 //!
-//! A rule gives each length a power of the mass ratio m / 25 g: the body length L (the trunk),
-//! the limb (COM height H and the limb displacement D, both limb lengths), and the half width
-//! h. Friction follows one of two rules. Gravity stays 1000 cm/s^2. The controls scale with the
+//! A rule gives each length a power of the mass ratio m / 25 g: the body length L (the trunk,
+//! and with it the limb displacement D, which the paper defines as L/2), the limb (the COM
+//! height H, the hip height) and the half width h. Friction follows one of two rules. Gravity stays 1000 cm/s^2. The controls scale with the
 //! body (`params::Scaling`): propulsion and lateral force in body weights, the lateral shift in
 //! half widths, the axial shift in limb displacements; bending is an angle.
 //!
@@ -35,9 +35,9 @@ pub enum Friction {
 pub struct Rule {
     pub name: &'static str,
     pub description: &'static str,
-    /// Exponent of the body length L.
+    /// Exponent of the body length L, and of D = L/2.
     pub trunk: f64,
-    /// Exponent of the limb lengths: the COM height H and the limb displacement D.
+    /// Exponent of the limb length: the COM height H.
     pub limb: f64,
     /// Exponent of the half width h.
     pub width: f64,
@@ -107,7 +107,8 @@ impl Rule {
             length: t.length * trunk,
             height,
             half_width: t.half_width * width,
-            max_displacement: t.max_displacement * limb,
+            // The paper's D = L/2: the paw's excursion is tied to the frame, not the limb.
+            max_displacement: t.max_displacement * trunk,
             mass,
             friction,
             gravity: t.gravity,

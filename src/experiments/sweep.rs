@@ -81,7 +81,7 @@ pub struct SweepSpec {
 }
 
 /// One cell of a sweep.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Cell {
     /// Position in the sweep's stable order.
     pub index: usize,
@@ -92,8 +92,8 @@ pub struct Cell {
     pub s: Option<f64>,
 }
 
-/// What one cell measured.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// What one cell measured (read back from a sweep's JSON file with serde).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CellResult {
     pub cell: Cell,
     pub stable: bool,

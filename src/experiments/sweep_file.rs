@@ -90,6 +90,27 @@ impl Identity {
     }
 }
 
+/// The results of a JSON sweep file (`render` with `json`), all of it: a file that holds only a
+/// shard, or cells of another version, is refused with a message naming it.
+pub fn read_json_results(name: &str, text: &str) -> Result<(Identity, Vec<CellResult>), String> {
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct File {
+        sweep: Identity,
+        cells: Vec<CellResult>,
+    }
+    let f: File = serde_json::from_str(text).map_err(|e| format!("{name}: not a sweep JSON file of this version ({e})"))?;
+    if f.sweep.shard != "1/1" || f.cells.len() != f.sweep.cells {
+        return Err(format!(
+            "{name}: holds shard {} ({} of {} cells), not the whole sweep: merge its shards first",
+            f.sweep.shard,
+            f.cells.len(),
+            f.sweep.cells
+        ));
+    }
+    Ok((f.sweep, f.cells))
+}
+
 /// A sweep file's text: CSV, or JSON when `json`.
 pub fn render(spec: &SweepSpec, shard: Option<(usize, usize)>, results: &[CellResult], json: bool) -> String {
     let id = Identity::new(spec, shard, results.len());

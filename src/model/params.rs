@@ -532,6 +532,25 @@ mod tests {
     }
 
     #[test]
+    fn control_ranges_scale_with_the_body() {
+        // Ten times the weight: ten times the propulsion and lateral force; twice h, twice the
+        // lateral shift; the same bending.
+        let body = Body { mass: 250.0, half_width: 2.0, ..Body::default() };
+        let c = Controls { propulsion: 5000.0, lateral_force: -4000.0, lateral_shift: 1.5, ..Controls::default() };
+        c.validate_against(&body).unwrap();
+        assert!(c.validate_against(&Body::default()).is_err());
+        let e = Controls { propulsion: 30000.0, ..c }.validate_against(&body).unwrap_err().to_string();
+        assert_eq!(e, "invalid propulsion = 30000: valid range is [100, 20000] dyn (for this body's weight)");
+        let e = Controls { lateral_shift: 2.0, ..c }.validate_against(&body).unwrap_err().to_string();
+        assert_eq!(e, "invalid lateral-shift = 2: valid range is (-2, 2) cm (for this body's half width)");
+        let e =
+            Controls { axial_shift: 0.81, ..Controls::default() }.validate_against(&Body { max_displacement: 2.0, ..Body::default() }).unwrap_err().to_string();
+        assert_eq!(e, "invalid axial-shift = 0.81: valid range is [0, 0.8] cm (for this body's D)");
+        // Table 1's body: the table's ranges, unmarked.
+        assert_eq!(spec(ParamId::Propulsion).range_text_for(&Body::default()), "[10, 2000] dyn");
+    }
+
+    #[test]
     fn lookup_by_cli_and_snake_names() {
         assert_eq!(spec_by_name("lateral-force").unwrap().id, ParamId::LateralForce);
         assert_eq!(spec_by_name("lateral_force").unwrap().id, ParamId::LateralForce);

@@ -32,6 +32,7 @@ const PAIRS: [(Strategy, Strategy); 3] =
     [(Strategy::Bending, Strategy::LateralForce), (Strategy::Bending, Strategy::LateralShift), (Strategy::LateralForce, Strategy::LateralShift)];
 
 mod chart;
+pub mod scaling;
 use chart::*;
 
 type Res<T> = Result<T, String>;

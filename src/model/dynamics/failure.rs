@@ -1,10 +1,10 @@
 //! Failure: the loss of an admissible support or load configuration (docs/MODEL.md point 9).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Why a run failed: the paper's loss of an admissible support configuration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FailureReason {
     /// Balance was lost (dG_tot/dt < 0 in two-limb support, or fewer than two limbs down) and
