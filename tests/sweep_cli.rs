@@ -148,8 +148,12 @@ fn bad_opposed_input_is_one_line_with_exit_2_and_writes_nothing() {
         (with(&["--opposed", "lateral-force+wiggle"]), "invalid opposed = 'wiggle': valid range is one of bending, lateral-force, lateral-shift"),
         (with(&["--opposed", "lateral-force+lateral-shift", "--pair", "bending+lateral-force"]), "give one of --strategy, --pair and --opposed"),
         (with(&["--opposed", "lateral-force+lateral-shift", "--intensity", "0:1:2"]), "--intensity is for --strategy sweeps"),
-        // The second strategy's negative extreme is checked like any value: h = 0.5 cm here.
-        (with(&["--opposed", "lateral-force+lateral-shift", "--half-width", "0.5"]), "invalid lateral-shift = -0.99: valid range is (-0.5, 0.5) cm"),
+        // Every cell's controls are checked against the body: a pair's maxima follow it (0.99 h
+        // of lateral shift), so an axial shift past 0.4 D is what fails here.
+        (
+            with(&["--opposed", "lateral-force+lateral-shift", "--max-displacement", "2"]),
+            "invalid axial-shift = 1: valid range is [0, 0.8] cm (for this body's D)",
+        ),
         (
             vec![
                 "sweep",
