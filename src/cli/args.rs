@@ -28,6 +28,17 @@ pub(crate) fn parse_number(name: &str, text: &str, range: &str) -> Result<f64, U
     text.trim().parse::<f64>().map_err(|_| invalid(name, text, &format!("a number in {range}")))
 }
 
+/// `K/N`, 1 <= K <= N: every N-th cell from the K-th.
+pub(crate) fn parse_shard(text: &str) -> Result<(usize, usize), UsageError> {
+    let bad = || invalid("shard", text, "K/N with 1 <= K <= N");
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    if k == 0 || k > n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
 /// What an option takes.
 pub(crate) enum Arg {
     Flag,

@@ -1,7 +1,7 @@
 //! The `scaling` command: the turning strategies across body sizes (experiments::scaling and
 //! experiments::figures::scaling), sharded like a sweep.
 
-use super::args::{invalid, parse_number, scan, Arg, UsageError};
+use super::args::{invalid, parse_number, parse_shard, scan, Arg, UsageError};
 use crate::experiments::figures::scaling::{generate, Study, MASSES};
 use crate::experiments::scaling::{check_mass, rule, Rule};
 use std::path::PathBuf;
@@ -54,18 +54,7 @@ pub fn parse_scaling(args: &[String]) -> Result<ScalingArgs, UsageError> {
             g as usize
         }
     };
-    let shard = match get("shard") {
-        None => None,
-        Some(t) => {
-            let bad = || invalid("shard", &t, "K/N with 1 <= K <= N");
-            let (k, n) = t.split_once('/').ok_or_else(bad)?;
-            let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
-            if k == 0 || k > n {
-                return Err(bad());
-            }
-            Some((k, n))
-        }
-    };
+    let shard = get("shard").map(|t| parse_shard(&t)).transpose()?;
     let from_shards = pairs.iter().any(|(k, _)| k == "from-shards");
     if from_shards && shard.is_some() {
         return Err(UsageError("give --shard (run one shard) or --from-shards (merge them and draw), not both".into()));

@@ -2,7 +2,7 @@
 //! written whole or not at all (results are kept in memory, written to a temporary file and
 //! renamed, so an interrupted run leaves no half-written file).
 
-use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, parse_shard, scan, Arg, UsageError};
 use crate::experiments::sweep::{self, Kind, Strategy, SweepSpec, RANGE_FORM};
 use crate::experiments::sweep_file;
 use crate::model::params::Params;
@@ -108,18 +108,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     };
     let axial_text = need("axial-shift", "A[,B,...] cm")?;
     let axial_shift = axial_text.split(',').map(|x| parse_number("axial-shift", x, "[0, 2] cm")).collect::<Result<Vec<f64>, _>>()?;
-    let shard = match get("shard") {
-        None => None,
-        Some(t) => {
-            let bad = || invalid("shard", &t, "K/N with 1 <= K <= N");
-            let (k, n) = t.split_once('/').ok_or_else(bad)?;
-            let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
-            if k == 0 || n == 0 || k > n {
-                return Err(bad());
-            }
-            Some((k, n))
-        }
-    };
+    let shard = get("shard").map(|t| parse_shard(&t)).transpose()?;
     let out = PathBuf::from(need("out", "a file path")?);
     let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift, base };
     spec.validate().map_err(|e| usage(e.to_string()))?;
