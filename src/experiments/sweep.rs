@@ -7,7 +7,6 @@
 //! gives alone.
 
 use crate::model::dynamics::FailureReason;
-use crate::model::metrics::steady_curvature;
 use crate::model::params::{Controls, ParamError, Params};
 use crate::model::protocol::{self, Outcome};
 pub use crate::model::strategy::Strategy;
@@ -83,22 +82,33 @@ pub struct CellResult {
     pub failure_time: Option<f64>,
     pub speed: Option<f64>,
     pub straight_speed: Option<f64>,
+    /// Curvature of the straight walking before the ramp (1/cm).
+    pub straight_curvature: Option<f64>,
+    /// That straight walking was straight and gait-locked (`metrics::straight_walk`).
+    pub straight_baseline: bool,
     pub curvature: Option<f64>,
     pub curvature_spread: Option<f64>,
     pub stride_frequency: Option<f64>,
+    /// Each limb's stride frequency over the measured window (Hz), LF, RF, LH, RH.
+    pub stride_frequencies: [Option<f64>; 4],
+    /// Each limb's complete strides in the measured window.
+    pub strides: [usize; 4],
+    /// The four limbs locked 1:1 (`metrics::Gait::locked`).
+    pub gait_locked: bool,
+    /// Stable, gait-locked and within the spread rule (`metrics::steady_curvature`).
+    pub steady: bool,
     pub duty_factors: [Option<f64>; 4],
     pub duty_ratio_fore: Option<f64>,
     pub duty_ratio_hind: Option<f64>,
 }
 
 impl CellResult {
-    /// Stable and steady (`metrics::steady_curvature`), with its curvature.
+    /// The curvature of a steady turn (`metrics::steady_curvature`); None otherwise.
     pub fn steady_curvature(&self) -> Option<f64> {
-        steady_curvature(self.stable, self.curvature, self.curvature_spread)
+        self.curvature.filter(|_| self.steady)
     }
 
-    fn new(cell: Cell, o: &Outcome) -> CellResult {
-        let d = &o.duty_factors;
+    pub fn new(cell: Cell, o: &Outcome) -> CellResult {
         CellResult {
             cell,
             stable: o.stable,
@@ -106,10 +116,16 @@ impl CellResult {
             failure_time: o.failure_detail.map(|f| f.time),
             speed: o.speed,
             straight_speed: o.straight_speed,
+            straight_curvature: o.straight_curvature,
+            straight_baseline: o.straight_baseline,
             curvature: o.curvature,
             curvature_spread: o.curvature_spread,
             stride_frequency: o.stride_frequency,
-            duty_factors: [d.LF, d.RF, d.LH, d.RH],
+            stride_frequencies: o.stride_frequencies.to_array(),
+            strides: o.strides.to_array(),
+            gait_locked: o.gait_locked,
+            steady: o.steady,
+            duty_factors: o.duty_factors.to_array(),
             duty_ratio_fore: o.duty_ratio_fore,
             duty_ratio_hind: o.duty_ratio_hind,
         }
@@ -254,7 +270,7 @@ pub fn run(spec: &SweepSpec, shard: Option<(usize, usize)>, progress: &(dyn Fn(u
 }
 
 /// CSV columns, in order.
-pub const CSV_HEADER: &str = "cell,propulsion,bending,lateral_force,lateral_shift,axial_shift,intensity,s,stable,failure,failure_time,speed,straight_speed,curvature,curvature_spread,stride_frequency,duty_LF,duty_RF,duty_LH,duty_RH,duty_ratio_fore,duty_ratio_hind";
+pub const CSV_HEADER: &str = "cell,propulsion,bending,lateral_force,lateral_shift,axial_shift,intensity,s,stable,failure,failure_time,speed,straight_speed,curvature,curvature_spread,stride_frequency,duty_LF,duty_RF,duty_LH,duty_RH,duty_ratio_fore,duty_ratio_hind,stride_frequency_LF,stride_frequency_RF,stride_frequency_LH,stride_frequency_RH,strides_LF,strides_RF,strides_LH,strides_RH,gait_locked,straight_curvature,straight_baseline,steady";
 
 fn opt(x: Option<f64>) -> String {
     x.map_or(String::new(), |v| format!("{v}"))
@@ -286,6 +302,13 @@ pub fn csv_row(r: &CellResult) -> String {
         let _ = write!(s, ",{}", opt(x));
     }
     let _ = write!(s, ",{},{}", opt(r.duty_ratio_fore), opt(r.duty_ratio_hind));
+    for x in r.stride_frequencies {
+        let _ = write!(s, ",{}", opt(x));
+    }
+    for n in r.strides {
+        let _ = write!(s, ",{n}");
+    }
+    let _ = write!(s, ",{},{},{},{}", r.gait_locked, opt(r.straight_curvature), r.straight_baseline, r.steady);
     s
 }
 
@@ -418,28 +441,5 @@ mod tests {
         let mirror = protocol::run(&p, &Protocol::for_params(&p)).unwrap();
         assert_eq!(group[0].curvature.map(|k| -k), mirror.curvature);
         assert_eq!((group[0].duty_ratio_fore, group[0].duty_ratio_hind), (mirror.duty_ratio_fore, mirror.duty_ratio_hind));
-    }
-
-    #[test]
-    fn a_right_turn_is_as_steady_as_its_mirror_image() {
-        let cell = Cell { index: 0, controls: Controls::default(), intensity: 0.0, s: None };
-        let with = |k: f64, sd: f64| CellResult {
-            cell,
-            stable: true,
-            failure: None,
-            failure_time: None,
-            speed: Some(10.0),
-            straight_speed: Some(10.0),
-            curvature: Some(k),
-            curvature_spread: Some(sd),
-            stride_frequency: Some(2.0),
-            duty_factors: [Some(0.7); 4],
-            duty_ratio_fore: Some(1.0),
-            duty_ratio_hind: Some(1.0),
-        };
-        // The allowance is 0.2 |k| + 0.005: 0.025 at |k| = 0.1, for either sign.
-        assert_eq!(with(-0.1, 0.02).steady_curvature(), Some(-0.1));
-        assert_eq!(with(0.1, 0.02).steady_curvature(), Some(0.1));
-        assert_eq!(with(-0.1, 0.03).steady_curvature(), None);
     }
 }

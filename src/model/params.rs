@@ -430,6 +430,11 @@ impl Controls {
         }
     }
 
+    /// No turning asymmetry: straight walking.
+    pub fn is_straight(&self) -> bool {
+        self.bending == 0.0 && self.lateral_force == 0.0 && self.lateral_shift == 0.0
+    }
+
     /// Direction of the commanded turn: the sign (+1 left, -1 right) of the first non-zero
     /// of bending, lateral force and lateral shift; +1 when all are zero.
     pub fn turn_sign(&self) -> f64 {

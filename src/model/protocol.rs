@@ -4,7 +4,7 @@
 use crate::model::dynamics::{Failure, Simulation, Stats};
 use crate::model::geometry::Limb;
 use crate::model::limbs::LimbEvent;
-use crate::model::metrics::{duty_ratios, mean_and_spread, measure_window, steady_curvature};
+use crate::model::metrics::{duty_ratios, mean_and_spread, measure_window, steady_curvature, straight_walk, Steadiness};
 use crate::model::params::{Controls, ParamError, Params};
 use serde::{Deserialize, Serialize};
 
@@ -133,15 +133,29 @@ impl Protocol {
     }
 }
 
-/// Duty factors by limb name.
+/// One value per limb, by limb name (the JSON shape of per-limb measures).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[allow(non_snake_case)]
-pub struct DutyFactors {
-    pub LF: Option<f64>,
-    pub RF: Option<f64>,
-    pub LH: Option<f64>,
-    pub RH: Option<f64>,
+pub struct PerLimb<T> {
+    pub LF: T,
+    pub RF: T,
+    pub LH: T,
+    pub RH: T,
 }
+
+impl<T: Copy> PerLimb<T> {
+    /// From values in limb order LF, RF, LH, RH.
+    pub fn from_array(v: [T; 4]) -> PerLimb<T> {
+        PerLimb { LF: v[Limb::LF.index()], RF: v[Limb::RF.index()], LH: v[Limb::LH.index()], RH: v[Limb::RH.index()] }
+    }
+    /// In limb order LF, RF, LH, RH.
+    pub fn to_array(&self) -> [T; 4] {
+        [self.LF, self.RF, self.LH, self.RH]
+    }
+}
+
+/// Duty factors by limb name.
+pub type DutyFactors = PerLimb<Option<f64>>;
 
 /// What one run of the protocol measured. Measured values are None (JSON null) when the run
 /// failed or the window held too few strides to measure them.
@@ -158,6 +172,14 @@ pub struct Outcome {
     pub speed: Option<f64>,
     /// Straight-walking speed at the end of warm-up (cm/s), also for runs that fail later.
     pub straight_speed: Option<f64>,
+    /// Curvature of the straight walk at this propulsion and axial shift, run through the same
+    /// protocol from the same warm-up and measured over the same window (1/cm): the baseline a
+    /// turn starts from, which the paper's model walks straight. For a straight run, its own.
+    pub straight_curvature: Option<f64>,
+    /// That straight walk is stable, gait-locked and within `metrics::STRAIGHT_TOLERANCE` of
+    /// straight. Without that, a turn measured from this baseline does not count
+    /// (`metrics::steady_curvature`).
+    pub straight_baseline: bool,
     /// Mean Menger curvature of consecutive LF touchdowns in the window (RF for right turns)
     /// (1/cm).
     pub curvature: Option<f64>,
@@ -165,6 +187,19 @@ pub struct Outcome {
     pub curvature_spread: Option<f64>,
     /// LF (right turns: RF) strides per second (Hz).
     pub stride_frequency: Option<f64>,
+    /// Each limb's strides per second over the measured window (Hz).
+    pub stride_frequencies: PerLimb<Option<f64>>,
+    /// Each limb's complete strides in the measured window.
+    pub strides: PerLimb<usize>,
+    /// Every limb completes at least 3 strides in the window and the four stride frequencies
+    /// agree within 2%: a walking gait, locked 1:1 (`metrics::Gait`).
+    pub gait_locked: bool,
+    /// Each limb's touchdown after the reference limb's (LF; RF for right turns), as a fraction
+    /// of the reference stride.
+    pub phase_lags: PerLimb<Option<f64>>,
+    /// Stable, gait-locked and within the spread rule: a turn that counts
+    /// (`metrics::steady_curvature`).
+    pub steady: bool,
     pub duty_factors: DutyFactors,
     /// Inner over outer forelimb duty factor (inner = the side of the measured turn).
     pub duty_ratio_fore: Option<f64>,
@@ -185,27 +220,33 @@ pub struct Outcome {
 }
 
 impl Outcome {
-    /// Stable and steady (`metrics::steady_curvature`), with its curvature.
+    /// The curvature of a steady turn (`metrics::steady_curvature`); None otherwise.
     pub fn steady_curvature(&self) -> Option<f64> {
-        steady_curvature(self.stable, self.curvature, self.curvature_spread)
+        self.curvature.filter(|_| self.steady)
     }
 }
 
-/// Run the protocol at these parameters.
+/// Run the protocol at these parameters. With a turning asymmetry, the straight walk at the
+/// same propulsion and axial shift is finished from the same warm-up too: it is the baseline the
+/// turn is judged against (`Outcome::straight_baseline`).
 pub fn run(params: &Params, protocol: &Protocol) -> Result<Outcome, ParamError> {
-    Ok(finish(warm_up(params, protocol)?, params, protocol))
+    let warm = warm_up(params, protocol)?;
+    let baseline = (!params.controls.is_straight()).then(|| Baseline::of(&finish(warm.clone(), &straight(params), protocol, None), params));
+    Ok(finish(warm, params, protocol, baseline))
 }
 
 /// Runs of the default protocol at several controls that share propulsion and axial shift, with
 /// one warm-up for all of them: the warm-up depends only on propulsion, axial shift, body,
 /// numerics and the turn direction (the asymmetry is still zero), so each outcome is bit for bit
-/// what [`run`] gives alone. Controls turning right get their own (mirror-image) warm-up.
+/// what [`run`] gives alone. Controls turning right get their own (mirror-image) warm-up, and
+/// each side its own straight baseline.
 pub fn run_shared(base: &Params, controls: &[Controls]) -> Result<Vec<Outcome>, ParamError> {
     let Some(first) = controls.first() else { return Ok(Vec::new()) };
     let p0 = Params { controls: *first, ..*base };
     let proto = Protocol::for_params(&p0);
     let mut out = Vec::with_capacity(controls.len());
     let mut warm: [Option<WarmedUp>; 2] = [None, None];
+    let mut baselines: [Option<Baseline>; 2] = [None, None];
     for c in controls {
         let p = Params { controls: *c, ..*base };
         p.validate()?;
@@ -214,12 +255,57 @@ pub fn run_shared(base: &Params, controls: &[Controls]) -> Result<Vec<Outcome>, 
         }
         let side = usize::from(c.turn_sign() < 0.0);
         let w = match &warm[side] {
-            Some(w) => w,
-            None => warm[side].insert(warm_up(&p, &proto)?),
+            Some(w) => w.clone(),
+            None => warm[side].insert(warm_up(&p, &proto)?).clone(),
         };
-        out.push(finish(w.clone(), &p, &proto));
+        let o = if c.is_straight() {
+            finish(w, &p, &proto, None)
+        } else {
+            let b = match baselines[side] {
+                Some(b) => b,
+                None => *baselines[side].insert(Baseline::of(&finish(w.clone(), &straight(&p), &proto, None), &p)),
+            };
+            finish(w, &p, &proto, Some(b))
+        };
+        out.push(o);
     }
     Ok(out)
+}
+
+/// The same parameters with no turning asymmetry: the straight walk a turn starts from.
+fn straight(p: &Params) -> Params {
+    Params { controls: p.controls.with_asymmetry_gain(0.0), ..*p }
+}
+
+/// What a turn takes from its straight baseline: the straight walk's curvature, measured at the
+/// turn's reference limb, and whether it is a straight, locked walk (`metrics::straight_walk`).
+#[derive(Clone, Copy, Debug)]
+struct Baseline {
+    curvature: Option<f64>,
+    straight: bool,
+}
+
+impl Baseline {
+    /// From the straight run's outcome, for a turn at `turn` (its reference limb).
+    fn of(o: &Outcome, turn: &Params) -> Baseline {
+        if o.failure.is_some() {
+            return Baseline { curvature: None, straight: false };
+        }
+        let window = measure_window(&o.footfalls, reference_limb(&turn.controls), o.protocol.measure_start(), o.protocol.total());
+        Baseline {
+            curvature: window.as_ref().and_then(|w| mean_and_spread(&w.curvatures)).map(|(k, _)| k),
+            straight: window.is_some_and(|w| straight_walk(&w)),
+        }
+    }
+}
+
+/// Curvature is measured at LF touchdowns (Methods), at RF for the mirror-image right turn.
+fn reference_limb(c: &Controls) -> Limb {
+    if c.turn_sign() < 0.0 {
+        Limb::RF
+    } else {
+        Limb::LF
+    }
 }
 
 /// A simulation at the end of the protocol's warm-up: the last control tick whose asymmetry
@@ -257,8 +343,9 @@ pub fn warm_up(params: &Params, protocol: &Protocol) -> Result<WarmedUp, ParamEr
     Ok(WarmedUp { sim, next_tick: k })
 }
 
-/// The rest of the protocol from a warm-up made for these parameters.
-pub fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol) -> Outcome {
+/// The rest of the protocol from a warm-up made for these parameters; `baseline` is the straight
+/// walk's verdict for a turn, None for a straight walk (its own baseline).
+fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option<Baseline>) -> Outcome {
     let WarmedUp { mut sim, next_tick } = warm;
     let full = params.controls;
     let mut gain = 0.0;
@@ -276,14 +363,13 @@ pub fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol) -> Outcome {
         }
         sim.advance(t1 - sim.time());
     }
-    outcome(&sim, params, protocol)
+    outcome(&sim, params, protocol, baseline)
 }
 
-fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol) -> Outcome {
+fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol, baseline: Option<Baseline>) -> Outcome {
     let events = sim.events();
     let failure = sim.failure();
-    // Curvature is measured at LF touchdowns (Methods), at RF for the mirror-image right turn.
-    let reference = if params.controls.turn_sign() < 0.0 { Limb::RF } else { Limb::LF };
+    let reference = reference_limb(&params.controls);
     let straight = measure_window(events, reference, 0.5 * protocol.warmup, protocol.warmup).map(|m| m.speed);
     let window = if failure.is_none() { measure_window(events, reference, protocol.measure_start(), protocol.total()) } else { None };
     let (curv, spread) = match window.as_ref().and_then(|w| mean_and_spread(&w.curvatures)) {
@@ -295,6 +381,12 @@ fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol) -> Outcome {
         Some(c) => duty_ratios(&duty, c),
         None => (None, None),
     };
+    let gait = window.as_ref().map(|w| w.gait);
+    let gait_locked = gait.is_some_and(|g| g.locked);
+    // A straight walk is its own baseline.
+    let Baseline { curvature: straight_curvature, straight: straight_baseline } =
+        baseline.unwrap_or(Baseline { curvature: curv, straight: window.as_ref().is_some_and(straight_walk) });
+    let steady = steady_curvature(Steadiness { stable: failure.is_none(), gait_locked, straight_baseline, curvature: curv, spread }).is_some();
     Outcome {
         stable: failure.is_none(),
         failure: failure.map(|f| f.to_string()),
@@ -302,15 +394,17 @@ fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol) -> Outcome {
         failure_stage: failure.map(|f| protocol.stage(f.time)),
         speed: window.as_ref().map(|w| w.speed),
         straight_speed: straight,
+        straight_curvature,
+        straight_baseline,
         curvature: curv,
         curvature_spread: spread,
         stride_frequency: window.as_ref().map(|w| w.stride_frequency),
-        duty_factors: DutyFactors {
-            LF: duty[Limb::LF.index()],
-            RF: duty[Limb::RF.index()],
-            LH: duty[Limb::LH.index()],
-            RH: duty[Limb::RH.index()],
-        },
+        stride_frequencies: PerLimb::from_array(gait.map_or([None; 4], |g| g.stride_frequencies)),
+        strides: PerLimb::from_array(gait.map_or([0; 4], |g| g.strides)),
+        gait_locked,
+        phase_lags: PerLimb::from_array(window.as_ref().map_or([None; 4], |w| w.phase_lags)),
+        steady,
+        duty_factors: DutyFactors::from_array(duty),
         duty_ratio_fore: fore,
         duty_ratio_hind: hind,
         strides_measured: window.as_ref().map_or(0, |w| w.strides),
