@@ -19,7 +19,7 @@ pub(crate) fn invalid(name: &str, text: &str, range: &str) -> UsageError {
 }
 
 pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
-    ("displacement-reference", &["touchdown", "nominal-target"], "where the extension limit D is measured from"),
+    ("displacement-reference", &["touchdown", "nominal-target", "hybrid"], "where the extension limit D is measured from"),
     ("bending-frame", &["segment", "body"], "frame of each limb's propulsion under bending"),
     ("bending-com", &["mass-centre", "apex"], "COM of the bent body"),
 ];
@@ -119,6 +119,7 @@ fn set_variant(params: &mut Params, name: &str, value: &str) -> Result<(), Usage
     match (name, value) {
         ("displacement-reference", "touchdown") => v.displacement_reference = DisplacementReference::Touchdown,
         ("displacement-reference", "nominal-target") => v.displacement_reference = DisplacementReference::NominalTarget,
+        ("displacement-reference", "hybrid") => v.displacement_reference = DisplacementReference::Hybrid,
         ("bending-frame", "segment") => v.bending_frame = BendingFrame::Segment,
         ("bending-frame", "body") => v.bending_frame = BendingFrame::Body,
         ("bending-com", "mass-centre") => v.bending_com = BendingCom::MassCentre,

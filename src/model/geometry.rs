@@ -1,7 +1,7 @@
 //! Body-frame geometry: the limbs' nominal targets, body bending, and the axial and lateral
 //! shifts of touchdown. Body frame: x forward from the COM, y to the left.
 
-use crate::model::params::{BendingCom, Body, Controls, Variant};
+use crate::model::params::{BendingCom, Body, Controls, DisplacementReference, Variant};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -82,12 +82,27 @@ pub struct LimbGeometry {
     pub target: DVec2,
     /// Touchdown point: the target shifted back by a and sideways by -s, in the segment frame.
     pub touchdown: DVec2,
+    /// The target shifted sideways by -s only: the hybrid reading's extension reference.
+    pub lateral_touchdown: DVec2,
     /// Orientation of the limb's segment relative to the body axis (+delta/2 fore, -delta/2 hind).
     pub segment: Rot,
     /// Rotation applied to the propulsion direction (the segment's under `BendingFrame::Segment`).
     pub push_frame: Rot,
     /// Extension limit D (cm): reduced by the axial shift for forelimbs.
     pub max_displacement: f64,
+}
+
+impl LimbGeometry {
+    /// The point the extension limit is measured from, as fixed at a touchdown (Model
+    /// description: "from its touchdown reference position"; MODEL-NOTES point 3). The nominal
+    /// target is not fixed at touchdown: the limit then follows the target.
+    pub fn extension_reference(&self, reading: DisplacementReference) -> DVec2 {
+        match reading {
+            DisplacementReference::Touchdown => self.touchdown,
+            DisplacementReference::Hybrid => self.lateral_touchdown,
+            DisplacementReference::NominalTarget => self.target,
+        }
+    }
 }
 
 /// The geometry of all four limbs.
@@ -119,6 +134,7 @@ impl Geometry {
             LimbGeometry {
                 target: apex + segment.apply(local),
                 touchdown: apex + segment.apply(local + shift),
+                lateral_touchdown: apex + segment.apply(local + DVec2::new(0.0, shift.y)),
                 segment,
                 push_frame: if push_bent { segment } else { Rot::IDENTITY },
                 max_displacement: d,

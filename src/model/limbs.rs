@@ -45,7 +45,8 @@ pub struct LimbState {
     pub phase: Phase,
     /// Paw position on the ground while in stance (cm, world frame).
     pub paw: DVec2,
-    /// Touchdown point in body coordinates, the reference of the extension limit.
+    /// Where the extension limit is measured from, fixed at touchdown in body coordinates
+    /// (`LimbGeometry::extension_reference`).
     pub reference: DVec2,
     /// Time of the last transition (s): for a swinging limb, when it lifted off.
     pub since: f64,

@@ -51,6 +51,9 @@ pub enum DisplacementReference {
     Touchdown,
     /// From the limb's nominal (unshifted) target.
     NominalTarget,
+    /// The axial part from the nominal target, the lateral part from the touchdown point: the
+    /// reference is the target moved by the lateral shift only (fixed at touchdown).
+    Hybrid,
 }
 
 /// In which frame a limb's propulsion acts when the body is bent.

@@ -145,7 +145,8 @@ impl Simulation {
             let g = &start_geom.limbs[l.index()];
             let phase_of = if right { l.mirror() } else { l };
             let back = DVec2::new(covered[phase_of.index()] * g.max_displacement, 0.0);
-            LimbState { phase: Phase::Stance, paw: g.touchdown - back, reference: g.touchdown, since: 0.0 }
+            let reference = g.extension_reference(p.variant.displacement_reference);
+            LimbState { phase: Phase::Stance, paw: g.touchdown - back, reference, since: 0.0 }
         });
         let b = &p.body;
         let mut sim = Simulation {
@@ -444,7 +445,7 @@ impl Simulation {
     fn displacement(&self, i: usize, rot: Rot, pos: DVec2) -> f64 {
         let pb = rot.inverse_apply(self.limbs[i].paw - pos);
         let reference = match self.params.variant.displacement_reference {
-            DisplacementReference::Touchdown => self.limbs[i].reference,
+            DisplacementReference::Touchdown | DisplacementReference::Hybrid => self.limbs[i].reference,
             DisplacementReference::NominalTarget => self.geom.limbs[i].target,
         };
         (pb - reference).length()

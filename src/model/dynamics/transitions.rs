@@ -73,11 +73,12 @@ impl Simulation {
 
     pub(super) fn touch_down(&mut self, i: usize) {
         let rot = self.rot;
-        let td = self.geom.limbs[i].touchdown;
+        let g = &self.geom.limbs[i];
+        let (td, reference) = (g.touchdown, g.extension_reference(self.params.variant.displacement_reference));
         let l = &mut self.limbs[i];
         l.phase = Phase::Stance;
         l.paw = self.state.pos + rot.apply(td);
-        l.reference = td;
+        l.reference = reference;
         l.since = self.t;
         self.record(i, Transition::Touchdown);
         self.rebuild_stance();
