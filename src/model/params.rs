@@ -81,7 +81,7 @@ pub enum BendingCom {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Variant {
-    /// Reference of the extension limit. Default touchdown.
+    /// Reference of the extension limit. Default hybrid.
     pub displacement_reference: DisplacementReference,
     /// Frame of propulsion under bending. Default segment.
     pub bending_frame: BendingFrame,
@@ -136,7 +136,7 @@ impl Default for Controls {
 impl Default for Variant {
     fn default() -> Self {
         Variant {
-            displacement_reference: DisplacementReference::Touchdown,
+            displacement_reference: DisplacementReference::Hybrid,
             bending_frame: BendingFrame::Segment,
             bending_com: BendingCom::MassCentre,
         }

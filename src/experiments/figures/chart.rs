@@ -18,6 +18,15 @@ pub(super) struct Series {
     pub points: Curve,
 }
 
+/// A marked point of a line chart: a confirmed maximum.
+pub(super) struct Mark {
+    pub point: (f64, f64),
+    pub colour: RGBColor,
+}
+
+/// The strategies' colours in the line charts: bending, lateral force, lateral shift.
+pub(super) const STRATEGY_COLOURS: [RGBColor; 3] = [RGBColor(31, 95, 191), RGBColor(211, 84, 0), RGBColor(22, 160, 133)];
+
 pub(super) fn e<E: std::fmt::Debug>(err: E) -> String {
     format!("{err:?}")
 }
@@ -258,8 +267,9 @@ pub(super) fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabe
         .map_err(e)
 }
 
-/// Lines of (x, y) points over speed with a legend entry each, on one chart.
-pub(super) fn lines(area: &Area, title: &str, x_desc: &str, y_desc: &str, y_max: f64, series: &[Series]) -> Res<()> {
+/// Lines of (x, y) points over speed with a legend entry each, on one chart, and marked points
+/// (triangles outlined in black) with one legend entry for all of them.
+pub(super) fn lines(area: &Area, title: &str, x_desc: &str, y_desc: &str, y_max: f64, series: &[Series], marks: &[Mark]) -> Res<()> {
     let mut chart = panel(area, title, 0.0..42.0, 0.0..y_max, x_desc, y_desc)?;
     for line in series {
         let style = line.colour.stroke_width(line.width);
@@ -269,6 +279,14 @@ pub(super) fn lines(area: &Area, title: &str, x_desc: &str, y_desc: &str, y_max:
             .label(line.name.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
         chart.draw_series(line.points.iter().map(|p| Circle::new(*p, 3, line.colour.filled()))).map_err(e)?;
+    }
+    if !marks.is_empty() {
+        chart.draw_series(marks.iter().map(|m| TriangleMarker::new(m.point, 9, m.colour.filled()))).map_err(e)?;
+        chart
+            .draw_series(marks.iter().map(|m| TriangleMarker::new(m.point, 9, BLACK.stroke_width(2))))
+            .map_err(e)?
+            .label("confirmed maximum")
+            .legend(|(x, y)| TriangleMarker::new((x + 9, y), 7, BLACK.stroke_width(2)));
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight)
 }

@@ -2,6 +2,7 @@
 //! future work (lateral force against lateral shift), as SVG (plotters) with the data behind
 //! each as CSV, and an index with captions that say what was run.
 
+use crate::experiments::confirm::{self, Confirmed};
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
 use crate::model::geometry::Limb;
 use crate::model::limbs::Transition;
@@ -57,18 +58,138 @@ fn run(spec: &SweepSpec, label: &str) -> Res<Vec<CellResult>> {
     sweep::run(spec, None, &|d, t| p.update(d, t)).map_err(|e| e.to_string())
 }
 
-/// Largest steady left-turn curvature per speed bin (measured speed), as (bin centre, value).
-pub fn envelope<'a>(cells: impl Iterator<Item = &'a CellResult>) -> Vec<(f64, f64)> {
-    let mut best: Vec<f64> = vec![f64::NAN; 64];
-    for c in cells {
-        if let (Some(v), Some(k)) = (c.speed, c.steady_curvature()) {
-            let b = (v / BIN).floor() as usize;
-            if k > 0.0 && b < best.len() && !(best[b] >= k) {
-                best[b] = k;
-            }
-        }
+/// Largest steady left-turn curvature per speed bin (measured speed), as (bin centre, value):
+/// in each bin the best cell that holds with every protocol phase doubled
+/// (`confirm::envelope`).
+pub fn envelope<'a>(cells: impl Iterator<Item = &'a CellResult>) -> Res<Curve> {
+    let cells: Vec<&CellResult> = cells.collect();
+    Ok(confirm::envelope(&Params::default(), &cells, BIN).map_err(|er| er.to_string())?.into_iter().map(|p| (p.speed, p.curvature)).collect())
+}
+
+/// The speed bands of the paper's ordering (cm/s) and the strategy it names best in each.
+pub const BANDS: [(f64, f64, Strategy); 3] = [(0.0, 5.0, Strategy::Bending), (5.0, 15.0, Strategy::LateralForce), (15.0, 40.0, Strategy::LateralShift)];
+
+/// Whether a cell's measured speed falls in a band, by the centre of its bin (as the curves
+/// and docs/reproduction.py count it).
+pub fn in_band(c: &CellResult, (lo, hi): (f64, f64)) -> bool {
+    c.speed.is_some_and(|v| {
+        let centre = ((v / BIN).floor() + 0.5) * BIN;
+        centre >= lo && centre < hi
+    })
+}
+
+/// A confirmed maximum that the figures mark and docs/REPRODUCTION.md quotes.
+struct Maximum {
+    figure: &'static str,
+    /// Strategy or pair.
+    subject: String,
+    band: (f64, f64),
+    /// The axial shift it is held at (cm), or None if refinement moved it freely.
+    axial: Option<f64>,
+    m: Confirmed,
+}
+
+const MAXIMA_HEADER: &str = "figure,subject,band_lo,band_hi,axial_shift_held,grid_curvature,grid_doubled,grid_speed,grid_propulsion,grid_intensity,grid_s,grid_axial_shift,curvature,doubled_curvature,speed,propulsion,bending,lateral_force,lateral_shift,axial_shift,intensity,s,duty_ratio_fore,duty_ratio_hind,rounds,converged,runs";
+
+fn maxima_csv(maxima: &[Maximum]) -> String {
+    let o = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v}"));
+    let mut s = format!("{MAXIMA_HEADER}\n");
+    for x in maxima {
+        let (g, b) = (&x.m.grid, &x.m.best);
+        let c = &b.cell.controls;
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            x.figure,
+            x.subject,
+            x.band.0,
+            x.band.1,
+            o(x.axial),
+            o(g.steady_curvature()),
+            x.m.grid_doubled,
+            o(g.speed),
+            g.cell.controls.propulsion,
+            g.cell.intensity,
+            o(g.cell.s),
+            g.cell.controls.axial_shift,
+            o(b.steady_curvature()),
+            x.m.best_doubled,
+            o(b.speed),
+            c.propulsion,
+            c.bending,
+            c.lateral_force,
+            c.lateral_shift,
+            c.axial_shift,
+            b.cell.intensity,
+            o(b.cell.s),
+            o(b.duty_ratio_fore),
+            o(b.duty_ratio_hind),
+            x.m.rounds,
+            x.m.converged,
+            x.m.runs
+        );
     }
-    best.iter().enumerate().filter(|(_, k)| k.is_finite()).map(|(b, k)| ((b as f64 + 0.5) * BIN, *k)).collect()
+    s
+}
+
+/// Confirm and refine the maximum of a sweep's cells inside a band.
+fn maximum(figure: &'static str, subject: String, spec: &SweepSpec, cells: &[CellResult], band: (f64, f64), axial: Option<f64>) -> Res<Option<Maximum>> {
+    let steps = confirm::steps_of(spec, axial.is_none());
+    let keep = |c: &CellResult| in_band(c, band) && axial.is_none_or(|a| c.cell.controls.axial_shift == a);
+    let m = confirm::refine(spec.kind, &spec.base, cells, steps, &keep).map_err(|er| er.to_string())?;
+    Ok(m.map(|m| Maximum { figure, subject, band, axial, m }))
+}
+
+/// The confirmed maxima as a Markdown table, for the figures' index.
+fn maxima_summary(maxima: &[Maximum]) -> String {
+    let mut s = String::from(
+        "Each maximum below is the best cell of its sweep (in the band, at the axial shift if one is given) that is a steady turn again with every protocol phase doubled (curvature within 5%), \
+         refined by local grids 3x finer around it until it moved less than 5% (docs/REPRODUCTION.md).\n\n\
+         | figure | strategy or pair | band (cm/s) | axial shift | grid maximum (1/cm) | confirmed maximum (1/cm) | at |\n| --- | --- | --- | --- | --- | --- | --- |\n",
+    );
+    for x in maxima {
+        let (g, b) = (&x.m.grid, &x.m.best);
+        let c = &b.cell.controls;
+        let _ = writeln!(
+            s,
+            "| {} | {} | {}-{} | {} | {:.3} | {:.3}{} | {:.1} cm/s: F0 {:.0} dyn, bending {:.3} rad, lateral force {:.0} dyn, lateral shift {:.3} cm, a {:.2} cm |",
+            x.figure,
+            x.subject,
+            x.band.0,
+            x.band.1,
+            x.axial.map_or("free".into(), |a| format!("{a} cm")),
+            g.steady_curvature().unwrap_or(0.0),
+            b.steady_curvature().unwrap_or(0.0),
+            if x.m.converged { "" } else { " (not converged)" },
+            b.speed.unwrap_or(0.0),
+            c.propulsion,
+            c.bending,
+            c.lateral_force,
+            c.lateral_shift,
+            c.axial_shift
+        );
+    }
+    s
+}
+
+/// The marks of one figure's panel: its maxima, coloured by the axial shift they are held at
+/// (black if free).
+fn marks(maxima: &[Maximum], figure: &str, subject: &str) -> Vec<Mark> {
+    maxima
+        .iter()
+        .filter(|x| x.figure == figure && x.subject == subject)
+        .map(|x| {
+            let colour = match x.axial.filter(|_| figure == "fig6") {
+                Some(a) => AXIAL_SHIFTS.iter().position(|&b| b == a).map_or(BLACK, |j| AXIAL_COLOURS[j]),
+                None => BLACK,
+            };
+            Mark { point: mark_of(x), colour }
+        })
+        .collect()
+}
+
+fn mark_of(x: &Maximum) -> (f64, f64) {
+    (x.m.best.speed.unwrap_or(0.0), x.m.best.steady_curvature().unwrap_or(0.0))
 }
 
 fn dedup(values: impl Iterator<Item = f64>) -> Vec<f64> {
@@ -234,6 +355,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     // Fig. 6 (max curvature vs speed per axial shift) and Fig. 8 (per strategy, best shift).
     let tf = Instant::now();
     let mut fig6 = Vec::new();
+    let mut specs6 = Vec::new();
     let mut raw6 = String::from("strategy,");
     raw6.push_str(sweep::CSV_HEADER);
     raw6.push('\n');
@@ -244,56 +366,81 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
             let _ = writeln!(raw6, "{},{}", s.name(), sweep::csv_row(c));
         }
         fig6.push(r);
+        specs6.push(spec);
     }
     write("fig6_cells.csv", &raw6)?;
+    let mut maxima: Vec<Maximum> = Vec::new();
+    // Each strategy's largest curvature in its own speed band, per axial shift (held), and in
+    // every band over all axial shifts (refined along the axial shift too).
+    let p6 = Progress::new("confirming Fig. 6 and 8 maxima");
+    for (i, s) in Strategy::ALL.iter().enumerate() {
+        let own = BANDS.iter().find(|b| b.2 == *s).map_or((0.0, 40.0), |b| (b.0, b.1));
+        for (j, &a) in AXIAL_SHIFTS.iter().enumerate() {
+            maxima.extend(maximum("fig6", s.name().to_string(), &specs6[i], &fig6[i], own, Some(a))?);
+            p6.update(i * (AXIAL_SHIFTS.len() + BANDS.len()) + j + 1, 3 * (AXIAL_SHIFTS.len() + BANDS.len()));
+        }
+        for (j, (lo, hi, _)) in BANDS.iter().enumerate() {
+            maxima.extend(maximum("fig8", s.name().to_string(), &specs6[i], &fig6[i], (*lo, *hi), None)?);
+            p6.update(i * (AXIAL_SHIFTS.len() + BANDS.len()) + AXIAL_SHIFTS.len() + j + 1, 3 * (AXIAL_SHIFTS.len() + BANDS.len()));
+        }
+    }
     let mut rows6 = Vec::new();
     let mut y6: f64 = 0.05;
-    let series6: Vec<Vec<Series>> = Strategy::ALL
-        .iter()
-        .enumerate()
-        .map(|(i, s)| {
-            AXIAL_SHIFTS
-                .iter()
-                .enumerate()
-                .map(|(j, &a)| {
-                    let pts = envelope(fig6[i].iter().filter(|c| c.cell.controls.axial_shift == a));
-                    y6 = pts.iter().map(|p| p.1).fold(y6, f64::max);
-                    rows6.push((s.name().to_string(), format!("{a}"), pts.clone()));
-                    Series { name: format!("a = {a} cm"), colour: AXIAL_COLOURS[j], width: 2, points: pts }
-                })
-                .collect()
-        })
-        .collect();
+    let mut series6: Vec<Vec<Series>> = Vec::new();
+    for (i, s) in Strategy::ALL.iter().enumerate() {
+        let mut v = Vec::new();
+        for (j, &a) in AXIAL_SHIFTS.iter().enumerate() {
+            let pts = envelope(fig6[i].iter().filter(|c| c.cell.controls.axial_shift == a))?;
+            y6 = pts.iter().map(|p| p.1).fold(y6, f64::max);
+            rows6.push((s.name().to_string(), format!("{a}"), pts.clone()));
+            v.push(Series { name: format!("a = {a} cm"), colour: AXIAL_COLOURS[j], width: 2, points: pts });
+        }
+        series6.push(v);
+    }
+    y6 = maxima.iter().map(|x| mark_of(x).1).fold(y6, f64::max);
     write("fig6.csv", &envelope_csv(&rows6, "strategy,axial_shift"))?;
     let y6 = (y6 * 1.1 * 20.0).ceil() / 20.0;
     let cap6 = format!(
         "Largest steady left-turn curvature in {BIN} cm/s bins of measured speed, per axial shift; {half} propulsions x {half} intensities (0 to the paper's maximum) x {} axial shifts per strategy.\n\
-         Each point is the best of the cells whose turning speed falls in that bin.",
+         Each point is the best cell of its bin that is steady again with every protocol phase doubled; triangles: the strategy's maximum in its own speed band at each axial shift, confirmed and refined.",
         AXIAL_SHIFTS.len()
     );
     figure(&svg("fig6.svg"), 560, "Fig. 6 (regenerated): axial shift and the largest curvature", &cap6, (1, 3), &mut |i, area| {
-        lines(area, &format!("{}  {}", panel_letter(i), Strategy::ALL[i].title()), "speed (cm/s)", "max curvature (1/cm)", y6, &series6[i])
+        let s = Strategy::ALL[i];
+        lines(area, &format!("{}  {}", panel_letter(i), s.title()), "speed (cm/s)", "max curvature (1/cm)", y6, &series6[i], &marks(&maxima, "fig6", s.name()))
     })?;
-    let _ = writeln!(index, "## Fig. 6\n\n![Fig. 6](fig6.svg)\n\n{}\n\nData: fig6.csv (curves), fig6_cells.csv (every cell).\n", cap6.replace('\n', " "));
-    let series8: Vec<Series> = Strategy::ALL
-        .iter()
-        .enumerate()
-        .map(|(i, s)| Series {
+    let _ = writeln!(
+        index,
+        "## Fig. 6\n\n![Fig. 6](fig6.svg)\n\n{}\n\nData: fig6.csv (curves), fig6_cells.csv (every cell), maxima.csv (the confirmed maxima).\n",
+        cap6.replace('\n', " ")
+    );
+    let mut series8 = Vec::new();
+    for (i, s) in Strategy::ALL.iter().enumerate() {
+        series8.push(Series {
             name: s.title().to_string(),
-            colour: [RGBColor(31, 95, 191), RGBColor(211, 84, 0), RGBColor(22, 160, 133)][i],
+            colour: STRATEGY_COLOURS[i],
             width: 3,
-            points: envelope(fig6[i].iter()),
+            points: envelope(fig6[i].iter())?,
+        });
+    }
+    let marks8: Vec<Mark> = maxima
+        .iter()
+        .filter(|x| x.figure == "fig8")
+        .map(|x| Mark {
+            point: mark_of(x),
+            colour: Strategy::ALL.iter().position(|s| s.name() == x.subject).map_or(BLACK, |i| STRATEGY_COLOURS[i]),
         })
         .collect();
     let rows8: Vec<(String, String, Curve)> = series8.iter().map(|l| (l.name.clone(), "best axial shift".to_string(), l.points.clone())).collect();
     write("fig8.csv", &envelope_csv(&rows8, "strategy,axial_shift"))?;
-    let cap8 = "Largest steady left-turn curvature per speed bin for each strategy, over every axial shift of Fig. 6 (the best one at each speed).\nThe strategy on top at a speed is the model's best choice there.".to_string();
+    let cap8 = "Largest steady left-turn curvature per speed bin for each strategy, over every axial shift of Fig. 6 (the best one at each speed); every point steady again with the protocol doubled.\n\
+                Triangles: each strategy's maximum in each speed band (0-5, 5-15, 15-40 cm/s), confirmed and refined on grids 3x finer, the axial shift free.".to_string();
     figure(&svg("fig8.svg"), 620, "Fig. 8 (regenerated): no strategy is best at every speed", &cap8, (1, 1), &mut |_, area| {
         let w = area.dim_in_pixel().0 as i32;
         let inner = area.margin(0, 0, (w - 900) / 2, (w - 900) / 2);
-        lines(&inner, "Maximum curvature by strategy", "speed (cm/s)", "max curvature (1/cm)", y6, &series8)
+        lines(&inner, "Maximum curvature by strategy", "speed (cm/s)", "max curvature (1/cm)", y6, &series8, &marks8)
     })?;
-    let _ = writeln!(index, "## Fig. 8\n\n![Fig. 8](fig8.svg)\n\n{}\n\nData: fig8.csv.\n", cap8.replace('\n', " "));
+    let _ = writeln!(index, "## Fig. 8\n\n![Fig. 8](fig8.svg)\n\n{}\n\nData: fig8.csv, maxima.csv.\n", cap8.replace('\n', " "));
     timings.push(("Figs. 6 and 8".to_string(), tf.elapsed().as_secs_f64()));
 
     // Fig. 9: pairs at t s Max1 and t (1 - s) Max2.
@@ -318,42 +465,69 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         for c in &r {
             let _ = writeln!(raw9, "{},{}", spec.kind.label(), sweep::csv_row(c));
         }
-        fig9.push(r);
+        fig9.push((spec, r));
     }
     write("fig9_cells.csv", &raw9)?;
+    // Each pair's upper envelope at its peak, confirmed and refined (propulsion, t and s; the
+    // axial shift held at the peak's).
+    let p9 = Progress::new("confirming Fig. 9 maxima");
+    for (i, (spec, r)) in fig9.iter().enumerate() {
+        let (peak, _) = confirm::best_holding(&spec.base, r.iter()).map_err(|er| er.to_string())?;
+        if let Some((c, _)) = peak {
+            let a = c.cell.controls.axial_shift;
+            let m = confirm::refine(spec.kind, &spec.base, std::slice::from_ref(c), confirm::steps_of(spec, false), &|c: &CellResult| {
+                c.cell.controls.axial_shift == a
+            })
+            .map_err(|er| er.to_string())?;
+            maxima.extend(m.map(|m| Maximum { figure: "fig9", subject: spec.kind.label(), band: (0.0, 42.0), axial: Some(a), m }));
+        }
+        p9.update(i + 1, fig9.len());
+    }
+    write("maxima.csv", &maxima_csv(&maxima))?;
     let mut rows9 = Vec::new();
     let mut y9: f64 = 0.05;
-    let series9: Vec<Vec<Series>> = PAIRS
-        .iter()
-        .enumerate()
-        .map(|(i, (p, q))| {
-            let mut v: Vec<Series> = weights
-                .iter()
-                .map(|&w| {
-                    let pts = envelope(fig9[i].iter().filter(|c| c.cell.s == Some(w)));
-                    rows9.push((format!("{}+{}", p.name(), q.name()), format!("{w}"), pts.clone()));
-                    Series { name: format!("s = {w}"), colour: viridis(w), width: 2, points: pts }
-                })
-                .collect();
-            let env = envelope(fig9[i].iter());
-            y9 = env.iter().map(|p| p.1).fold(y9, f64::max);
-            rows9.push((format!("{}+{}", p.name(), q.name()), "envelope".into(), env.clone()));
-            v.push(Series { name: "upper envelope".into(), colour: BLACK, width: 4, points: env });
-            v
-        })
-        .collect();
+    let mut series9: Vec<Vec<Series>> = Vec::new();
+    for (spec, r) in &fig9 {
+        let (p, q) = spec.kind.two().unwrap_or((Strategy::Bending, Strategy::LateralForce));
+        let mut v: Vec<Series> = Vec::new();
+        for &w in &weights {
+            let pts = envelope(r.iter().filter(|c| c.cell.s == Some(w)))?;
+            rows9.push((format!("{}+{}", p.name(), q.name()), format!("{w}"), pts.clone()));
+            v.push(Series { name: format!("s = {w}"), colour: viridis(w), width: 2, points: pts });
+        }
+        let env = envelope(r.iter())?;
+        y9 = env.iter().map(|p| p.1).fold(y9, f64::max);
+        rows9.push((format!("{}+{}", p.name(), q.name()), "envelope".into(), env.clone()));
+        v.push(Series { name: "upper envelope".into(), colour: BLACK, width: 4, points: env });
+        series9.push(v);
+    }
+    y9 = maxima.iter().filter(|x| x.figure == "fig9").map(|x| mark_of(x).1).fold(y9, f64::max);
     write("fig9.csv", &envelope_csv(&rows9, "pair,s"))?;
     let y9 = (y9 * 1.1 * 20.0).ceil() / 20.0;
     let cap9 = format!(
         "Largest steady curvature per speed bin for each relative weight s (first strategy t s Max1, second t (1 - s) Max2; maxima 2 rad, 500 dyn, 0.99 cm), over t ({} values),\n\
-         {half} propulsions and axial shifts 0.4 and 1 cm; black: upper envelope. s = 1 is the first strategy alone, s = 0 the second.",
+         {half} propulsions and axial shifts 0.4 and 1 cm; black: upper envelope; triangle: its peak, confirmed and refined. s = 1 is the first strategy alone, s = 0 the second.",
         t_values.len()
     );
     figure(&svg("fig9.svg"), 560, "Fig. 9 (regenerated): combining two strategies", &cap9, (1, 3), &mut |i, area| {
         let (p, q) = PAIRS[i];
-        lines(area, &format!("{}  {} + {}", panel_letter(i), p.title(), q.title()), "speed (cm/s)", "max curvature (1/cm)", y9, &series9[i])
+        let label = format!("{}+{}", p.name(), q.name());
+        lines(
+            area,
+            &format!("{}  {} + {}", panel_letter(i), p.title(), q.title()),
+            "speed (cm/s)",
+            "max curvature (1/cm)",
+            y9,
+            &series9[i],
+            &marks(&maxima, "fig9", &label),
+        )
     })?;
-    let _ = writeln!(index, "## Fig. 9\n\n![Fig. 9](fig9.svg)\n\n{}\n\nData: fig9.csv (curves), fig9_cells.csv (every cell).\n", cap9.replace('\n', " "));
+    let _ = writeln!(
+        index,
+        "## Fig. 9\n\n![Fig. 9](fig9.svg)\n\n{}\n\nData: fig9.csv (curves), fig9_cells.csv (every cell), maxima.csv.\n",
+        cap9.replace('\n', " ")
+    );
+    let _ = writeln!(index, "## Confirmed maxima\n\n{}\n", maxima_summary(&maxima));
     timings.push(("Fig. 9".to_string(), tf.elapsed().as_secs_f64()));
 
     // Fig. 10: duty-factor ratios against curvature, from the Fig. 7 sweeps' stable turns.
