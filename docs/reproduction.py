@@ -13,8 +13,39 @@ num = lambda x: float(x) if x not in ("", None) else None
 
 
 def steady(r):
-    k, sd = num(r["curvature"]), num(r["curvature_spread"])
-    return r["stable"] == "true" and k is not None and sd <= 0.2 * abs(k) + 0.005
+    # The model's verdict (metrics::steady_curvature): stable, gait-locked, within the spread
+    # rule, from a straight baseline. Read, not recomputed: one source of truth.
+    return r["steady"] == "true"
+
+
+print("## Confirmed maxima (maxima.csv): grid maximum -> confirmed and refined")
+maxima = rows("maxima.csv")
+for r in maxima:
+    held = f"a = {r['axial_shift_held']} cm" if r["axial_shift_held"] else "a free"
+    print(f"{r['figure']} {r['subject']} {r['band_lo']}-{r['band_hi']} cm/s, {held}: {float(r['grid_curvature']):.3f} -> {float(r['curvature']):.3f} "
+          f"(doubled {float(r['doubled_curvature']):.3f}) at {float(r['speed']):.1f} cm/s, F0 {float(r['propulsion']):.0f}, bending {float(r['bending']):.3f}, "
+          f"lateral force {float(r['lateral_force']):.0f}, lateral shift {float(r['lateral_shift']):.3f}, a {float(r['axial_shift']):.2f}; "
+          f"fore/hind ratio {float(r['duty_ratio_fore']):.2f}/{float(r['duty_ratio_hind']):.2f}; {r['rounds']} rounds, converged {r['converged']}")
+best_single = {}
+for r in maxima:
+    if r["figure"] == "fig8":
+        best_single[r["subject"]] = max(best_single.get(r["subject"], 0), float(r["curvature"]))
+print(f"best single strategy (any band, refined): { {k: round(v, 3) for k, v in best_single.items()} }")
+for r in maxima:
+    if r["figure"] == "fig9":
+        a, b = r["subject"].split("+")
+        single = max(best_single.get(a, 0), best_single.get(b, 0))
+        print(f"{r['subject']}: refined envelope peak {float(r['curvature']):.3f} vs the better of its singles {single:.3f}: "
+              f"{'beats it' if float(r['curvature']) > single else 'does not beat it'} by {float(r['curvature']) - single:+.3f}")
+
+print("\n## Steady cells (stable, gait-locked, within the spread rule, from a straight baseline)")
+for f in ("fig6_cells.csv", "fig9_cells.csv"):
+    rs = rows(f)
+    stable = [r for r in rs if r["stable"] == "true"]
+    locked = [r for r in stable if r["gait_locked"] == "true"]
+    base = [r for r in stable if r["straight_baseline"] == "true"]
+    st = [r for r in rs if steady(r)]
+    print(f"{f}: {len(rs)} cells, {len(stable)} stable, {len(locked)} gait-locked, {len(base)} from a straight baseline, {len(st)} steady")
 
 
 print("## Fig. 8: best strategy per speed bin (max steady curvature, 1/cm)")

@@ -103,11 +103,11 @@ fn an_opposed_sweep_gives_the_second_strategy_the_negative_sign_and_each_cell_is
         "--propulsion",
         "850:850:1",
         "--t",
-        "0.5:0.5:1",
+        "0.3:0.3:1",
         "--s",
         "0:1:3",
         "--axial-shift",
-        "1",
+        "0.4",
         "--out",
         out.to_str().unwrap(),
     ]);
@@ -117,11 +117,15 @@ fn an_opposed_sweep_gives_the_second_strategy_the_negative_sign_and_each_cell_is
     assert!(!text.contains(",-0,"), "a negative zero in {text}");
     let rows = csv_rows(&text);
     let col = |r: usize, name: &str| rows[r][name].parse::<f64>().unwrap_or_else(|_| panic!("{name} of row {r}: '{}'", rows[r][name]));
-    // s = 0, 0.5, 1: 0 dyn with -0.495 cm, 125 dyn with -0.2475 cm, 250 dyn with 0 cm.
-    assert_eq!([0, 1, 2].map(|r| (col(r, "lateral_force"), col(r, "lateral_shift"))), [(0.0, -0.495), (125.0, -0.2475), (250.0, 0.0)]);
+    // s = 0, 0.5, 1: 0 dyn with -0.297 cm, 75 dyn with -0.1485 cm, 150 dyn with 0 cm.
+    let magnitudes = [0, 1, 2].map(|r| (col(r, "lateral_force"), col(r, "lateral_shift")));
+    for (got, want) in magnitudes.iter().zip([(0.0, -0.297), (75.0, -0.1485), (150.0, 0.0)]) {
+        assert!((got.0 - want.0).abs() < 1e-12 && (got.1 - want.1).abs() < 1e-12, "{magnitudes:?}");
+    }
     assert!(col(0, "curvature") < 0.0 && col(2, "curvature") > 0.0, "{text}");
     // The middle cell (both against each other) is what `quadturn run` gives for its controls.
-    let (code, json, err) = quadturn(&["run", "--propulsion", "850", "--lateral-force", "125", "--lateral-shift", "-0.2475", "--axial-shift", "1", "--json"]);
+    let (lf, ls) = (rows[1]["lateral_force"].as_str(), rows[1]["lateral_shift"].as_str());
+    let (code, json, err) = quadturn(&["run", "--propulsion", "850", "--lateral-force", lf, "--lateral-shift", ls, "--axial-shift", "0.4", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     for (csv_name, json_name) in
@@ -239,6 +243,14 @@ fn figures_writes_every_figure_with_its_data() {
         }
     }
     assert!(!std::fs::read_dir(&dir).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().contains(".tmp-")));
+    // Every quoted maximum holds with the protocol doubled and refinement never lowers it.
+    let maxima = csv_rows(&std::fs::read_to_string(dir.join("maxima.csv")).unwrap());
+    for r in &maxima {
+        let num = |k: &str| r[k].parse::<f64>().unwrap_or_else(|_| panic!("{k}: {r:?}"));
+        assert!((num("doubled_curvature") - num("curvature")).abs() <= 0.05 * num("curvature"), "{r:?}");
+        assert!((num("grid_doubled") - num("grid_curvature")).abs() <= 0.05 * num("grid_curvature"), "{r:?}");
+        assert!(num("curvature") >= num("grid_curvature") && num("curvature") > 0.0, "{r:?}");
+    }
     // The antagonistic figure: both turn directions among its cells, every sign change
     // inside [0, 1], and the index lists it with its data.
     let rows = csv_rows(&std::fs::read_to_string(dir.join("antagonistic.csv")).unwrap());

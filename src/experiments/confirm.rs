@@ -237,7 +237,9 @@ mod tests {
         let v = around(0.3, 0.3, 0.0, 1.0);
         assert_eq!(v.len(), 7);
         assert!((v[1] - v[0] - 0.1).abs() < 1e-12 && v[3] == 0.3);
-        assert_eq!(around(0.0, 0.3, 0.0, 1.0), vec![0.0, 0.1, 0.2, 0.3]);
+        let edge = around(0.0, 0.3, 0.0, 1.0);
+        assert_eq!(edge.len(), 4, "{edge:?}");
+        assert!(edge.iter().zip([0.0, 0.1, 0.2, 0.3]).all(|(a, b)| (a - b).abs() < 1e-12), "{edge:?}");
         assert_eq!(spacing(&[3.0, 1.0, 2.0, 2.0]), 1.0);
     }
 }

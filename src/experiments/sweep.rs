@@ -415,14 +415,15 @@ mod tests {
 
     #[test]
     fn an_opposed_group_of_either_turn_sign_gives_what_each_run_gives_alone() {
-        // t = 0.5 at 850 dyn: s = 0 is lateral shift alone toward the right (the right-turn
-        // stagger and RF as the reference), so one group needs both warm-ups; s = 1 is lateral
-        // force alone toward the left. At s = 0.3 (75 dyn against 0.35 cm) the shift wins: the
-        // controls' turn sign (from the lateral force) is left, the turn itself is right.
+        // t = 0.3 at 850 dyn, a = 0.4 cm: s = 0 is lateral shift alone toward the right (the
+        // right-turn stagger and RF as the reference), so one group needs both warm-ups; s = 1 is
+        // lateral force alone toward the left. At s = 0.3 (45 dyn against 0.21 cm) the shift
+        // wins: the controls' turn sign (from the lateral force) is left, the turn itself right.
         let s = SweepSpec {
             propulsion: vec![850.0],
-            intensity: vec![0.5],
+            intensity: vec![0.3],
             s: vec![0.0, 0.3, 1.0],
+            axial_shift: vec![0.4],
             ..spec(Kind::Opposed(Strategy::LateralForce, Strategy::LateralShift))
         };
         let cells = s.cells();

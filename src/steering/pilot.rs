@@ -183,6 +183,11 @@ impl Pilot {
         let sign = if alpha >= 0.0 { 1.0 } else { -1.0 };
         let current = self.decision.map(|d| d.configuration);
         let c = choose_configuration(map, &policy.kind, f0, kappa, current);
+        // While slowing down, the body still walks at the propulsion applied now: ask of the
+        // configuration no more than it delivers there too, or a turn meant for the slower walk
+        // starts at the faster one (a sharp bend entered at speed falls).
+        let applied = sim.controls().propulsion;
+        let kappa = if applied > f0 { kappa.min(map.capacity(c, applied)) } else { kappa };
         let t = map.intensity(c, f0, kappa);
         Decision { configuration: c, desired_curvature: sign * kappa, controls: CONFIGURATIONS[c].controls(f0, t, sign) }
     }

@@ -565,9 +565,9 @@ pub fn examples() -> Vec<(&'static str, &'static str, &'static str, &'static str
             "Left, right, left",
             "Lateral force to the left, then to the right, then left again, every 4 s: how fast does the turn follow a reversed command?",
             r#"{"steps": [
-  {"t": 2, "set": {"lateral-force": 200}, "ramp": 0.5},
-  {"t": 6, "set": {"lateral-force": -200}, "ramp": 1},
-  {"t": 10, "set": {"lateral-force": 200}, "ramp": 1},
+  {"t": 2, "set": {"lateral-force": 150}, "ramp": 0.5},
+  {"t": 6, "set": {"lateral-force": -150}, "ramp": 1},
+  {"t": 10, "set": {"lateral-force": 150}, "ramp": 1},
   {"t": 14, "set": {"lateral-force": 0}, "ramp": 0.5}
 ]}"#,
         ),
@@ -670,8 +670,9 @@ mod tests {
         let lf3 = tds(Limb::LF)[2];
         let a0 = &report_events.applied[0];
         assert_eq!(a0.index, 0);
-        assert_eq!(a0.trigger_time, lf3);
-        assert!(a0.applied_at >= lf3 && a0.applied_at - lf3 <= 0.002 + 1e-12, "{a0:?}");
+        // Advanced in control ticks rather than in one go, the plain run's times agree to rounding.
+        assert!((a0.trigger_time - lf3).abs() < 1e-9, "{a0:?} {lf3}");
+        assert!(a0.applied_at >= lf3 - 1e-9 && a0.applied_at - lf3 <= 0.002 + 1e-9, "{a0:?}");
         let a1 = &report_events.applied[1];
         assert!(a1.trigger_time > a1.applied_at - 1e-9 && (a1.applied_at - a1.trigger_time).abs() < 1e-9, "{a1:?}");
         assert_eq!(report_events.not_applied, Vec::<usize>::new());

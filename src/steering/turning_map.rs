@@ -12,8 +12,10 @@ use std::sync::OnceLock;
 /// Propulsion levels (dyn) and intensities of the turning map.
 pub const MAP_PROPULSION: [f64; 13] = [60.0, 80.0, 110.0, 150.0, 200.0, 260.0, 330.0, 420.0, 520.0, 640.0, 780.0, 940.0, 1120.0];
 pub const MAP_STEPS: usize = 40;
-/// Cells beyond the usable intensity that must also be stable and steady.
-pub const MARGIN_STEPS: usize = 2;
+/// Cells beyond the usable intensity that must also be stable and steady. With two, the pilot
+/// fell on 2 of 20 courses (a lateral-force turn at the edge of its usable range, entered and
+/// left quickly); with three, on none of the tested ones (docs/STEERING.md).
+pub const MARGIN_STEPS: usize = 3;
 
 /// Steady curvatures of one configuration at one propulsion.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -207,12 +209,13 @@ mod tests {
     #[test]
     fn map_row_inversion_respects_the_margin() {
         let row = MapRow { speed: 5.0, curvature: vec![Some(0.0), Some(0.05), Some(0.1), Some(0.15), Some(0.2), None] };
-        // Steps 0..=4 are steady; with two steps of margin, step 2 is the last usable.
-        assert_eq!(row.usable(), Some(2));
-        assert!((row.capacity() - 0.1).abs() < 1e-12);
+        // Steps 0..=4 are steady; with three steps of margin, step 1 is the last usable.
+        assert_eq!(MARGIN_STEPS, 3);
+        assert_eq!(row.usable(), Some(1));
+        assert!((row.capacity() - 0.05).abs() < 1e-12);
         let steps = 5;
-        assert!((row.intensity_for(0.075, steps) - 1.5 / 5.0).abs() < 1e-12);
-        assert!((row.intensity_for(0.5, steps) - 2.0 / 5.0).abs() < 1e-12);
+        assert!((row.intensity_for(0.025, steps) - 0.5 / 5.0).abs() < 1e-12);
+        assert!((row.intensity_for(0.5, steps) - 1.0 / 5.0).abs() < 1e-12);
         assert_eq!(row.intensity_for(0.0, steps), 0.0);
         let unstable = MapRow { speed: 5.0, curvature: vec![Some(0.0), None, None] };
         assert_eq!(unstable.capacity(), 0.0);
