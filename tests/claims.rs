@@ -69,15 +69,29 @@ fn lateral_shift_prefers_a_small_axial_shift_at_high_speed() {
 }
 
 #[test]
-fn bending_plus_lateral_force_turns_sharper_than_either_alone() {
-    // At about 5 cm/s (Fig. 9A): the pair reaches about 0.38 /cm, the paper's 0.3-0.35 /cm.
-    let controls = Controls { propulsion: 242.0, bending: 0.4, lateral_force: 100.0, axial_shift: 1.0, ..Controls::default() };
-    let pair = run_group(&Params::default(), &[Cell { index: 0, controls, intensity: 0.0, s: Some(0.5) }]).unwrap();
-    let k = pair[0].steady_curvature().unwrap();
-    assert!(k > 0.3, "{k}");
-    let bending = best(&column(Strategy::Bending, 242.0, 1.0, &steps(1.2, 12)));
-    let force = best(&column(Strategy::LateralForce, 242.0, 1.0, &steps(500.0, 20)));
-    assert!(k > bending && k > force, "pair {k}, bending {bending}, lateral force {force}");
+fn bending_plus_lateral_force_does_not_beat_bending_alone_and_peaks_near_the_papers_range() {
+    // At about 3 cm/s with a = 1 cm (Fig. 9A's peak, docs/REPRODUCTION.md): bending alone turns
+    // at 0.3-0.35 /cm, the paper's highest curvatures; mixing in lateral force (s = 0.6-0.9 of
+    // the pair's parameterisation, t up to the bending alone's magnitude) turns less sharply.
+    let f0 = 149.0;
+    let bending = best(&column(Strategy::Bending, f0, 1.0, &steps(1.2, 24)));
+    assert!((0.3..0.36).contains(&bending), "bending alone {bending}");
+    let mut cells = Vec::new();
+    for s in [0.6, 0.7, 0.8, 0.9] {
+        for t in [0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5] {
+            let controls = Controls {
+                propulsion: f0,
+                bending: 2.0 * t * s,
+                lateral_force: 500.0 * t * (1.0 - s),
+                axial_shift: 1.0,
+                ..Controls::default()
+            };
+            cells.push(Cell { index: cells.len(), controls, intensity: t, s: Some(s) });
+        }
+    }
+    let pair = run_group(&Params::default(), &cells).unwrap();
+    let mixed = best(&pair);
+    assert!(mixed > 0.2 && mixed < bending, "best mixture {mixed}, bending alone {bending}");
 }
 
 #[test]
@@ -103,7 +117,7 @@ fn hindlimb_patterns_differ_by_strategy() {
     let bend = column(Strategy::Bending, 330.0, 1.0, &[0.1, 0.3]);
     let (h1, h3) = (bend[0].duty_ratio_hind.unwrap(), bend[1].duty_ratio_hind.unwrap());
     assert!(h3 < h1 && h3 < 1.0, "bending hind ratios {h1} -> {h3}");
-    let shift = column(Strategy::LateralShift, 850.0, 1.0, &[0.45]);
+    let shift = column(Strategy::LateralShift, 850.0, 0.4, &[0.5]);
     let c = &shift[0];
     assert!(c.steady_curvature().is_some());
     assert!(c.duty_ratio_hind.unwrap() > c.duty_ratio_fore.unwrap(), "{:?} {:?}", c.duty_ratio_hind, c.duty_ratio_fore);

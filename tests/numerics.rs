@@ -35,13 +35,22 @@ fn the_same_inputs_give_the_same_result_bit_for_bit() {
 fn the_standard_run_matches_its_fixture_bit_for_bit() {
     let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/standard_run.json")).unwrap();
     let o = outcome(controls(330.0, 0.0, 100.0, 0.0, 1.0));
-    let got = serde_json::to_value(&o).unwrap();
+    // Through text, as the fixture was: serde_json's float parsing is not always correctly
+    // rounded, and the shortest round-trip text names each double exactly.
+    let got: serde_json::Value = serde_json::from_str(&serde_json::to_string(&o).unwrap()).unwrap();
     for key in [
         "stable",
         "speed",
         "curvature",
         "curvature_spread",
         "stride_frequency",
+        "stride_frequencies",
+        "strides",
+        "gait_locked",
+        "phase_lags",
+        "straight_curvature",
+        "straight_baseline",
+        "steady",
         "duty_factors",
         "duty_ratio_fore",
         "duty_ratio_hind",

@@ -120,12 +120,21 @@ fn the_standard_run_equals_the_native_one() {
     let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/standard_run.json")).unwrap();
     let o = run_protocol(num(&[("propulsion", 330.0), ("lateral-force", 100.0), ("axial-shift", 1.0)]), None).unwrap();
     let o: serde_json::Value = serde_wasm_bindgen::from_value(o).unwrap();
+    // Through text, as the fixture was (tests/numerics.rs says why).
+    let o: serde_json::Value = serde_json::from_str(&o.to_string()).unwrap();
     for key in [
         "stable",
         "speed",
         "curvature",
         "curvature_spread",
         "stride_frequency",
+        "stride_frequencies",
+        "strides",
+        "gait_locked",
+        "phase_lags",
+        "straight_curvature",
+        "straight_baseline",
+        "steady",
         "duty_factors",
         "duty_ratio_fore",
         "duty_ratio_hind",

@@ -242,4 +242,19 @@ mod tests {
         assert!(edge.iter().zip([0.0, 0.1, 0.2, 0.3]).all(|(a, b)| (a - b).abs() < 1e-12), "{edge:?}");
         assert_eq!(spacing(&[3.0, 1.0, 2.0, 2.0]), 1.0);
     }
+
+    #[test]
+    fn a_refined_maximum_holds_with_the_protocol_doubled_and_is_no_lower_than_the_grids() {
+        // Bending at about 3-5 cm/s with a = 1 cm on a coarse grid (0.5 rad steps): the grid
+        // misses the sharpest turn, which lies between its intensities.
+        let spec = single_grid(Strategy::Bending, (120.0, 180.0), 2, 5, &[1.0], Params::default());
+        let cells = sweep::run(&spec, None, &|_, _| {}).unwrap();
+        let m = refine(spec.kind, &spec.base, &cells, steps_of(&spec, false), &|_| true).unwrap().expect("a maximum");
+        let (grid, best) = (m.grid.steady_curvature().unwrap(), m.best.steady_curvature().unwrap());
+        assert!(best > 1.1 * grid, "grid {grid}, refined {best}");
+        assert!((m.best_doubled - best).abs() <= DOUBLED_TOLERANCE * best && m.converged, "{m:?}");
+        // Off the coarse grid: an intensity between its steps.
+        assert!((m.best.cell.intensity / 0.5).fract() > 1e-9, "{:?}", m.best.cell);
+        assert_eq!(holds(&spec.base, &m.best).unwrap(), Some(m.best_doubled));
+    }
 }

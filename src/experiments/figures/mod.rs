@@ -177,7 +177,7 @@ fn maxima_summary(maxima: &[Maximum]) -> String {
 fn marks(maxima: &[Maximum], figure: &str, subject: &str) -> Vec<Mark> {
     maxima
         .iter()
-        .filter(|x| x.figure == figure && x.subject == subject)
+        .filter(|x| x.figure == figure && (x.subject == subject || x.subject == format!("{subject} mixed")))
         .map(|x| {
             let colour = match x.axial.filter(|_| figure == "fig6") {
                 Some(a) => AXIAL_SHIFTS.iter().position(|&b| b == a).map_or(BLACK, |j| AXIAL_COLOURS[j]),
@@ -472,14 +472,17 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     // axial shift held at the peak's).
     let p9 = Progress::new("confirming Fig. 9 maxima");
     for (i, (spec, r)) in fig9.iter().enumerate() {
-        let (peak, _) = confirm::best_holding(&spec.base, r.iter()).map_err(|er| er.to_string())?;
-        if let Some((c, _)) = peak {
-            let a = c.cell.controls.axial_shift;
-            let m = confirm::refine(spec.kind, &spec.base, std::slice::from_ref(c), confirm::steps_of(spec, false), &|c: &CellResult| {
-                c.cell.controls.axial_shift == a
-            })
-            .map_err(|er| er.to_string())?;
-            maxima.extend(m.map(|m| Maximum { figure: "fig9", subject: spec.kind.label(), band: (0.0, 42.0), axial: Some(a), m }));
+        // The envelope's peak (s = 0 and s = 1, each strategy alone, included), and the best
+        // mixture (0 < s < 1): whether the pair beats its singles.
+        let mixed = |c: &CellResult| c.cell.s.is_some_and(|s| s > 0.0 && s < 1.0);
+        for (subject, only_mixed) in [(spec.kind.label(), false), (format!("{} mixed", spec.kind.label()), true)] {
+            let (peak, _) = confirm::best_holding(&spec.base, r.iter().filter(|c| !only_mixed || mixed(c))).map_err(|er| er.to_string())?;
+            if let Some((c, _)) = peak {
+                let a = c.cell.controls.axial_shift;
+                let keep = |c: &CellResult| c.cell.controls.axial_shift == a && (!only_mixed || mixed(c));
+                let m = confirm::refine(spec.kind, &spec.base, std::slice::from_ref(c), confirm::steps_of(spec, false), &keep).map_err(|er| er.to_string())?;
+                maxima.extend(m.map(|m| Maximum { figure: "fig9", subject, band: (0.0, 42.0), axial: Some(a), m }));
+            }
         }
         p9.update(i + 1, fig9.len());
     }
@@ -506,7 +509,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     let y9 = (y9 * 1.1 * 20.0).ceil() / 20.0;
     let cap9 = format!(
         "Largest steady curvature per speed bin for each relative weight s (first strategy t s Max1, second t (1 - s) Max2; maxima 2 rad, 500 dyn, 0.99 cm), over t ({} values),\n\
-         {half} propulsions and axial shifts 0.4 and 1 cm; black: upper envelope; triangle: its peak, confirmed and refined. s = 1 is the first strategy alone, s = 0 the second.",
+         {half} propulsions and axial shifts 0.4 and 1 cm; black: upper envelope; triangles: its peak and its best mixture (0 < s < 1), confirmed and refined. s = 1 is the first strategy alone, s = 0 the second.",
         t_values.len()
     );
     figure(&svg("fig9.svg"), 560, "Fig. 9 (regenerated): combining two strategies", &cap9, (1, 3), &mut |i, area| {
