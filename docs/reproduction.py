@@ -33,7 +33,7 @@ for r in maxima:
 print(f"best single strategy (any band, refined): { {k: round(v, 3) for k, v in best_single.items()} }")
 for r in maxima:
     if r["figure"] == "fig9":
-        a, b = r["subject"].split("+")
+        a, b = r["subject"].replace(" mixed", "").split("+")
         single = max(best_single.get(a, 0), best_single.get(b, 0))
         print(f"{r['subject']}: refined envelope peak {float(r['curvature']):.3f} vs the better of its singles {single:.3f}: "
               f"{'beats it' if float(r['curvature']) > single else 'does not beat it'} by {float(r['curvature']) - single:+.3f}")

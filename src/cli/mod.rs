@@ -58,8 +58,11 @@ pub fn help() -> String {
     let _ = writeln!(s, "strategy to -t (1 - s) Max2 instead, against the first (the antagonistic configurations).");
     let _ = writeln!(s, "--shard K/N runs every N-th cell from the K-th; `merge` puts shards back in the sweep's order, equal");
     let _ = writeln!(s, "to the unsharded file. `figures` regenerates Figs. 5-11 and the antagonistic figure as SVG, with");
-    let _ = writeln!(s, "their data as CSV (--grid: cells per side of the heatmaps, default 40, range [4, 100]). Files");
-    let _ = writeln!(s, "are written whole or not at all.");
+    let _ = writeln!(s, "their data as CSV (--grid: cells per side of the heatmaps, default 40, range [4, 100]); the maxima");
+    let _ = writeln!(s, "they quote are confirmed with every protocol phase doubled and refined on grids 3x finer, and");
+    let _ = writeln!(s, "listed in maxima.csv. A cell counts as a turn only if steady: stable, gait-locked (each limb");
+    let _ = writeln!(s, "at least 3 strides, stride frequencies within 2%), within the spread rule, from a straight");
+    let _ = writeln!(s, "baseline. Files are written whole or not at all.");
     let _ = writeln!(s);
     s.push_str(&steer::help_text());
     let section = |s: &mut String, title: &str, group: Group| {

@@ -281,12 +281,14 @@ pub(super) fn lines(area: &Area, title: &str, x_desc: &str, y_desc: &str, y_max:
         chart.draw_series(line.points.iter().map(|p| Circle::new(*p, 3, line.colour.filled()))).map_err(e)?;
     }
     if !marks.is_empty() {
-        chart.draw_series(marks.iter().map(|m| TriangleMarker::new(m.point, 9, m.colour.filled()))).map_err(e)?;
+        // plotters fills every TriangleMarker: the black outline is a path around it.
+        let outline = || vec![(0, -10), (-9, 6), (9, 6), (0, -10)];
+        chart.draw_series(marks.iter().map(|m| TriangleMarker::new(m.point, 10, m.colour.filled()))).map_err(e)?;
         chart
-            .draw_series(marks.iter().map(|m| TriangleMarker::new(m.point, 9, BLACK.stroke_width(2))))
+            .draw_series(marks.iter().map(|m| EmptyElement::at(m.point) + PathElement::new(outline(), BLACK.stroke_width(1))))
             .map_err(e)?
             .label("confirmed maximum")
-            .legend(|(x, y)| TriangleMarker::new((x + 9, y), 7, BLACK.stroke_width(2)));
+            .legend(move |(x, y)| EmptyElement::at((x + 9, y)) + PathElement::new(outline(), BLACK.stroke_width(1)));
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight)
 }

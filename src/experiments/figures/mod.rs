@@ -587,7 +587,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         ("Straight walking (F0 330 dyn, a 1 cm)", Controls { propulsion: 330.0, axial_shift: 1.0, ..Controls::default() }),
         ("Body bending 0.5 rad (F0 100 dyn, a 1 cm)", Controls { propulsion: 100.0, bending: 0.5, axial_shift: 1.0, ..Controls::default() }),
         ("Lateral force 200 dyn (F0 330 dyn, a 1 cm)", Controls { propulsion: 330.0, lateral_force: 200.0, axial_shift: 1.0, ..Controls::default() }),
-        ("Lateral shift 0.57 cm (F0 850 dyn, a 0.4 cm)", Controls { propulsion: 850.0, lateral_shift: 0.57, axial_shift: 0.4, ..Controls::default() }),
+        ("Lateral shift 0.55 cm (F0 850 dyn, a 0.4 cm)", Controls { propulsion: 850.0, lateral_shift: 0.55, axial_shift: 0.4, ..Controls::default() }),
     ];
     let mut csv11 = String::from("panel,limb,touchdown,liftoff\n");
     let mut diagrams = Vec::new();
@@ -595,6 +595,9 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         let p = Params { controls: *c, ..Params::default() };
         let proto = Protocol::for_params(&p);
         let o = protocol::run(&p, &proto).map_err(|er| er.to_string())?;
+        if !o.steady {
+            return Err(format!("Fig. 11 panel {}: {label} is not a steady walk ({:?})", panel_letter(i), o.failure));
+        }
         let t1 = o.duration;
         let span = (3.0 / o.stride_frequency.unwrap_or(1.0)).min(proto.measure);
         let t0 = t1 - span;
