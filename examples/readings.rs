@@ -18,6 +18,11 @@
 //! GRID (default 24) propulsions from 34 to 1350 dyn by 21 intensities (0 to the paper's
 //! maximum) by 16 axial shifts (0 to 1.5 cm) per strategy and reading.
 
+// The sweeps and their confirmation run on threads: native only (`wasm-pack test` builds the
+// examples for wasm too, where this one has nothing to run).
+#![cfg_attr(target_arch = "wasm32", no_main)]
+#![cfg(not(target_arch = "wasm32"))]
+
 use quadturn::experiments::confirm::{self, best_holding, refine, steps_of};
 use quadturn::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
 use quadturn::model::params::{BendingCom, BendingFrame, DisplacementReference, Variant};

@@ -141,7 +141,19 @@ fn the_standard_run_equals_the_native_one() {
         "strides_measured",
         "duration",
     ] {
-        assert_eq!(o[key], fixture[key], "{key}");
+        assert!(same(&o[key], &fixture[key]), "{key}: {} against {}", o[key], fixture[key]);
+    }
+}
+
+/// Equal JSON, numbers compared as f64: a JS number that is a whole number comes back from
+/// wasm as an integer (0), where the native JSON writes the float (0.0).
+fn same(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => x.as_f64() == y.as_f64(),
+        (Value::Object(x), Value::Object(y)) => x.len() == y.len() && x.iter().all(|(k, v)| y.get(k).is_some_and(|w| same(v, w))),
+        (Value::Array(x), Value::Array(y)) => x.len() == y.len() && x.iter().zip(y).all(|(v, w)| same(v, w)),
+        _ => a == b,
     }
 }
 

@@ -951,8 +951,10 @@ test('12c. a drag on the view pushes the body; a very strong push makes it fall'
     assert.equal(await colourPixels(page, [PUSH_COLOUR]), 0, 'no arrow after the drag ends');
     assert.equal(await text(page, 'push-status'), outcome, 'Escape cancels the push');
 
-    // From the view's lower left corner to the window's upper right: more than the limit.
-    await dragOnView(page, { x: view.x + 5, y: view.y + view.h - 5 }, 1275 - view.x, -(view.y + view.h - 10));
+    // From the view's lower right corner to beyond the window's upper left: more than the limit,
+    // backward and to the left. (A forward-leaning 40 cm/s push is walked off at some stride
+    // phases under the default hybrid extension limit; backward and sideways ones never are.)
+    await dragOnView(page, { x: view.x + view.w - 5, y: view.y + view.h - 5 }, -(view.x + view.w + 300), -(view.y + view.h + 300));
     const hard = await text(page, 'push-status');
     assert.match(hard, /^Push of 1000 g·cm\/s \(the limit\)/, `a drag far beyond the limit is capped: ${hard}`);
     const fell = await waitFor(() => failureText(page), 10_000, { label: 'a fall after the strong push' });
@@ -1086,7 +1088,9 @@ async function turningState(page, name) {
 // curvature shows which sign reached the model.
 test('11a. "against the turn" sends a negative lateral shift while lateral force turns left; the link round-trips', { timeout: TEST_TIMEOUT }, async () => {
   let link;
-  await withPage('?speed=4&propulsion=850&axial-shift=1&lateral-force=50', async ({ page }) => {
+  // At 0.6 cm of axial shift both signs of the shift stand at 850 dyn (at 1 cm, under the default
+  // hybrid extension limit, the cooperative one falls).
+  await withPage('?speed=4&propulsion=850&axial-shift=0.6&lateral-force=50', async ({ page }) => {
     assert.equal(await page.isChecked('#turn-left'), true);
     await setSlider(page, 'ctl-lateral-shift', 0.4);
     const along = await waitReadout(page, 'out-curvature', (v) => v > 0.03, 'to be > 0.03 (both toward the left)', STEERING);
@@ -1136,7 +1140,9 @@ test('11b. figures view: lateral force against lateral shift, 10 x 10, signed cu
     await page.selectOption('#fig-kind', kind);
     assert.equal(await page.isVisible('#fig-s'), true, '#fig-s is offered for the opposed pair');
     await page.fill('#fig-s', '0.5');
-    const run = await runFigure(page, { kind, resolution: 10, axialShift: 1 });
+    // At 0.6 cm of axial shift the shift wins at high speed (at 1 cm, under the default hybrid
+    // extension limit, it is too weak to turn the model right).
+    const run = await runFigure(page, { kind, resolution: 10, axialShift: 0.6 });
     console.log(`antagonistic figure: 10x10 panel: ${run.status} (${run.wall.toFixed(1)} s from the click)`);
     assert.equal(await page.$eval('#fig-progress', (p) => [p.value, p.max].join('/')), '100/100');
     const caption = await text(page, 'fig-caption');
