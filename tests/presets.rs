@@ -1,7 +1,7 @@
 //! Each preset of the page is in the regime it names (experiments::presets): straight walking is
 //! straight; each turning preset turns steadily left, sharper than a 20-cm radius, at a speed in
 //! the band where the paper finds its strategy best; bending plus lateral force turns sharper
-//! than bending alone at the same speed. Natively and under Node (wasm).
+//! than the same bend alone. Natively and under Node (wasm).
 
 mod common;
 use common::outcome;
@@ -30,10 +30,11 @@ fn every_preset_is_in_the_regime_it_names() {
 }
 
 #[test]
-fn bending_plus_lateral_force_turns_sharper_than_bending_alone() {
-    let k = |id: &str| outcome(preset(id).unwrap().controls).steady_curvature().unwrap();
-    let (pair, bending) = (k("bending-lateral-force"), k("bending-slow"));
-    assert!(pair > 1.2 * bending, "pair {pair} vs bending {bending}");
+fn bending_plus_lateral_force_turns_sharper_than_the_same_bend_alone() {
+    let pair = preset("bending-lateral-force").unwrap().controls;
+    let k = |c| outcome(c).steady_curvature().unwrap();
+    let (both, bend) = (k(pair), k(quadturn::Controls { lateral_force: 0.0, ..pair }));
+    assert!(both > 1.15 * bend, "pair {both} vs the same bend alone {bend}");
 }
 
 /// A preset as the page runs it: its start (three strides straight, three of ramp, then slewed

@@ -51,6 +51,9 @@ pub enum DisplacementReference {
     Touchdown,
     /// From the limb's nominal (unshifted) target.
     NominalTarget,
+    /// The axial part from the nominal target, the lateral part from the touchdown point: the
+    /// reference is the target moved by the lateral shift only (fixed at touchdown).
+    Hybrid,
 }
 
 /// In which frame a limb's propulsion acts when the body is bent.
@@ -78,7 +81,7 @@ pub enum BendingCom {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Variant {
-    /// Reference of the extension limit. Default touchdown.
+    /// Reference of the extension limit. Default hybrid.
     pub displacement_reference: DisplacementReference,
     /// Frame of propulsion under bending. Default segment.
     pub bending_frame: BendingFrame,
@@ -133,7 +136,7 @@ impl Default for Controls {
 impl Default for Variant {
     fn default() -> Self {
         Variant {
-            displacement_reference: DisplacementReference::Touchdown,
+            displacement_reference: DisplacementReference::Hybrid,
             bending_frame: BendingFrame::Segment,
             bending_com: BendingCom::MassCentre,
         }
@@ -469,6 +472,11 @@ impl Controls {
             lateral_shift: self.lateral_shift * gain,
             ..*self
         }
+    }
+
+    /// No turning asymmetry: straight walking.
+    pub fn is_straight(&self) -> bool {
+        self.bending == 0.0 && self.lateral_force == 0.0 && self.lateral_shift == 0.0
     }
 
     /// Direction of the commanded turn: the sign (+1 left, -1 right) of the first non-zero

@@ -565,9 +565,9 @@ pub fn examples() -> Vec<(&'static str, &'static str, &'static str, &'static str
             "Left, right, left",
             "Lateral force to the left, then to the right, then left again, every 4 s: how fast does the turn follow a reversed command?",
             r#"{"steps": [
-  {"t": 2, "set": {"lateral-force": 200}, "ramp": 0.5},
-  {"t": 6, "set": {"lateral-force": -200}, "ramp": 1},
-  {"t": 10, "set": {"lateral-force": 200}, "ramp": 1},
+  {"t": 2, "set": {"lateral-force": 150}, "ramp": 0.5},
+  {"t": 6, "set": {"lateral-force": -150}, "ramp": 1},
+  {"t": 10, "set": {"lateral-force": 150}, "ramp": 1},
   {"t": 14, "set": {"lateral-force": 0}, "ramp": 0.5}
 ]}"#,
         ),

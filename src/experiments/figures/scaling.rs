@@ -352,7 +352,7 @@ fn draw_curvature(path: &Path, study: &Study, summaries: &[MassSummary]) -> Res<
                 points: s.best[i].iter().map(|&(v, kl, _)| (v, kl)).collect::<Curve>(),
             })
             .collect();
-        lines(area, &format!("{} {}", panel_letter(i), kind_title(i)), "mouse-equivalent speed (cm/s)", "curvature x L", y_max, &series)
+        lines(area, &format!("{} {}", panel_letter(i), kind_title(i)), "mouse-equivalent speed (cm/s)", "curvature x L", y_max, &series, &[])
     })
 }
 

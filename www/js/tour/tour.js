@@ -24,13 +24,9 @@ const STEPS = [
     claim: 'Above about 15 cm/s, landing the paws shifted to one side turns best: it widens the support on the outside of the turn, against rolling over.',
   },
   {
-    // Bending first, the force once it turns: started together, the model falls in its quick
-    // start-up ramp; added to a steady bend, the force sharpens the turn.
-    preset: 'bending-slow',
-    then: 'bending-lateral-force',
-    thenLabel: 'Now add the lateral force',
+    preset: 'bending-lateral-force',
     title: 'Two at once',
-    claim: 'Bending with a little lateral force turns sharper than bending alone (Fig. 9A): combining strategies reaches curvatures neither reaches by itself. Start with the bend, and once it turns, add the force.',
+    claim: 'Bending with a little lateral force turns sharper than the same bend alone (the paper\'s Fig. 9A). In this model a stronger bend alone gets as sharp: the pair fills the gaps between the strategies rather than beating the best of them (docs/REPRODUCTION.md).',
   },
 ];
 
