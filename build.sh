@@ -85,7 +85,13 @@ test_python() {
     "$venv/bin/python" -m pytest -q python/tests
 }
 
-# dist/: the page and the wasm package, a folder any static host can serve as it is.
+# The crate's version (Cargo.toml), for the JS package.
+crate_version() {
+    awk -F'"' '/^version = / { print $2; exit }' Cargo.toml
+}
+
+# dist/: the page and the JS package (dist/pkg/, which `npm pack` turns into a tarball), a folder
+# any static host can serve as it is.
 build_web() {
     need_wasm_target
     need_wasm_bindgen
@@ -93,8 +99,16 @@ build_web() {
     rm -rf dist
     mkdir -p dist/pkg
     cp -R www/index.html www/style.css www/js dist/
-    wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section \
+    wasm-bindgen --target web --remove-name-section --remove-producers-section \
         --out-dir dist/pkg target/wasm32-unknown-unknown/wasm/quadturn.wasm
+    # The package's types: wasm-bindgen's declarations with the data objects of
+    # src/wasm/types.d.ts. Its InitOutput lists the raw wasm exports, whose externref arguments
+    # it types `any`; nobody calls them, so `unknown` says as much. The raw module's own
+    # declarations are for bundlers importing the .wasm, which --target web does not do.
+    sed -i '/^export interface InitOutput/,/^}/ s/\bany\b/unknown/g' dist/pkg/quadturn.d.ts
+    rm dist/pkg/quadturn_bg.wasm.d.ts
+    cp www/package/views.js www/package/views.d.ts dist/pkg/
+    sed "s/@VERSION@/$(crate_version)/" www/package/package.json > dist/pkg/package.json
     say "dist/ is ready ($(wc -c < dist/pkg/quadturn_bg.wasm) bytes of wasm)"
 }
 

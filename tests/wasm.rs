@@ -1,7 +1,7 @@
 //! The exported wasm API, under Node (`wasm-pack test --node`).
 #![cfg(target_arch = "wasm32")]
 
-use quadturn::wasm::{check_control, control_table, frame_layout, presets, run_protocol, Simulation};
+use quadturn::wasm::{check_control, control_table, frame_layout, parse_control, presets, run_protocol, Simulation};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -120,19 +120,20 @@ fn the_standard_run_equals_the_native_one() {
     let fixture: serde_json::Value = serde_json::from_str(include_str!("fixtures/standard_run.json")).unwrap();
     let o = run_protocol(num(&[("propulsion", 330.0), ("lateral-force", 100.0), ("axial-shift", 1.0)]), None).unwrap();
     let o: serde_json::Value = serde_wasm_bindgen::from_value(o).unwrap();
-    for key in [
-        "stable",
-        "speed",
-        "curvature",
-        "curvature_spread",
-        "stride_frequency",
-        "duty_factors",
-        "duty_ratio_fore",
-        "duty_ratio_hind",
-        "strides_measured",
-        "duration",
+    // The CLI's JSON (the fixture) in snake_case; the JS API's names are camelCase.
+    for (js, cli) in [
+        ("stable", "stable"),
+        ("speed", "speed"),
+        ("curvature", "curvature"),
+        ("curvatureSpread", "curvature_spread"),
+        ("strideFrequency", "stride_frequency"),
+        ("dutyFactors", "duty_factors"),
+        ("dutyRatioFore", "duty_ratio_fore"),
+        ("dutyRatioHind", "duty_ratio_hind"),
+        ("stridesMeasured", "strides_measured"),
+        ("duration", "duration"),
     ] {
-        assert_eq!(o[key], fixture[key], "{key}");
+        assert_eq!(o[js], fixture[cli], "{js}");
     }
 }
 
@@ -210,5 +211,120 @@ fn pushes_and_schedules_from_js() {
     assert_eq!(applied.length(), 1);
     assert!((get(&applied.get(0), "at").as_f64().unwrap() - 0.505).abs() < 1e-9);
     assert!(get(&st, "done").as_bool().unwrap());
-    assert_eq!(get(&get(&sim.readout().unwrap(), "applied"), "lateral_force").as_f64().unwrap(), 100.0);
+    assert_eq!(get(&get(&sim.readout().unwrap(), "applied"), "lateral-force").as_f64().unwrap(), 100.0);
+}
+
+fn keys(v: &JsValue) -> Vec<String> {
+    js_sys::Object::keys(v.unchecked_ref::<js_sys::Object>()).iter().map(|k| k.as_string().unwrap()).collect()
+}
+
+/// Every key of every object in `v`, with its path.
+fn all_keys(v: &JsValue, path: &str, out: &mut Vec<String>) {
+    if js_sys::Array::is_array(v) {
+        for (i, x) in js_sys::Array::from(v).iter().enumerate() {
+            all_keys(&x, &format!("{path}[{i}]"), out);
+        }
+    } else if v.is_object() {
+        for k in keys(v) {
+            all_keys(&get(v, &k), &format!("{path}.{k}"), out);
+            out.push(format!("{path}.{k}"));
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn every_key_is_camel_case_and_controls_have_the_table_names() {
+    let mut sim = Simulation::new(num(&[("propulsion", 330.0), ("lateral-force", 100.0), ("axial-shift", 1.0)])).unwrap();
+    sim.advance(1.0).unwrap();
+    let names: Vec<String> = js_sys::Array::from(&control_table().unwrap()).iter().map(|r| get(&r, "name").as_string().unwrap()).collect();
+    let r = sim.readout().unwrap();
+    assert_eq!(keys(&get(&r, "target")), names, "a control object is keyed by the table's names, in its order");
+    assert_eq!(keys(&get(&sim.params().unwrap(), "controls")), names);
+    assert_eq!(get(&get(&sim.params().unwrap(), "body"), "halfWidth").as_f64(), Some(1.0));
+    let o = run_protocol(num(&[("propulsion", 330.0), ("lateral-force", 100.0)]), Some(3.0)).unwrap();
+    let mut seen = Vec::new();
+    for (what, v) in [("readout", r), ("outcome", o), ("footfalls", sim.footfalls(0).unwrap()), ("params", sim.params().unwrap())] {
+        all_keys(&v, what, &mut seen);
+    }
+    let control_keys = ["lateral-force", "lateral-shift", "axial-shift"];
+    let bad: Vec<&String> = seen
+        .iter()
+        .filter(|k| {
+            let last = k.rsplit('.').next().unwrap();
+            last.contains('_') || (last.contains('-') && !control_keys.contains(&last))
+        })
+        .collect();
+    assert!(bad.is_empty(), "keys not in the JS API's style: {bad:?}");
+    for k in [
+        "outcome.failureDetail",
+        "outcome.straightSpeed",
+        "outcome.dutyFactors.LF",
+        "outcome.params.variant.bendingFrame",
+        "readout.strideFrequency",
+        "readout.dutyRatioFore",
+    ] {
+        assert!(seen.iter().any(|s| s == k), "{k} in {seen:?}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn params_go_out_and_come_back_with_the_same_names() {
+    let mut a = Simulation::new(num(&[("propulsion", 500.0), ("bending", 0.3), ("half-width", 1.2)])).unwrap();
+    a.set_control("lateral-shift", 0.2).unwrap();
+    let p = a.params().unwrap();
+    let b = Simulation::new(p.clone()).unwrap();
+    assert_eq!(
+        serde_wasm_bindgen::from_value::<serde_json::Value>(b.params().unwrap()).unwrap(),
+        serde_wasm_bindgen::from_value::<serde_json::Value>(p).unwrap()
+    );
+    let nested = js_sys::JSON::parse(r#"{"body": {"maxDisplacement": 6}, "controls": {"lateral-force": 50}, "variant": {"bendingFrame": "body"}}"#).unwrap();
+    let p = Simulation::new(nested).unwrap().params().unwrap();
+    assert_eq!(get(&get(&p, "body"), "maxDisplacement").as_f64(), Some(6.0));
+    assert_eq!(get(&get(&p, "controls"), "lateral-force").as_f64(), Some(50.0));
+    assert_eq!(get(&get(&p, "variant"), "bendingFrame").as_string().as_deref(), Some("body"));
+    let e = |json: &str| message(Simulation::new(js_sys::JSON::parse(json).unwrap()).err().expect("an error"));
+    assert_eq!(
+        e(r#"{"body": {"half_width": 1}}"#),
+        "unknown field 'half_width' in body: valid fields are length, height, halfWidth, maxDisplacement, mass, friction, gravity"
+    );
+    assert_eq!(
+        e(r#"{"controls": {"lateral_force": 1}}"#),
+        "unknown field 'lateral_force' in controls: valid fields are propulsion, bending, lateral-force, lateral-shift, axial-shift"
+    );
+    assert_eq!(e(r#"{"body": {"mass": "heavy"}}"#), "invalid body.mass = 'heavy': valid range is a number in [5, 100] g");
+    assert_eq!(e(r#"{"body": 3}"#), "invalid body = 3: valid range is an object with length, height, halfWidth, maxDisplacement, mass, friction, gravity");
+    assert_eq!(e(r#"{"controls": {"bending": 9}}"#), "invalid bending = 9: valid range is [-2, 2] rad");
+    let m = e(r#"{"variant": {"bendingFrame": "sideways"}}"#);
+    assert!(m.starts_with("invalid parameters: unknown variant `sideways`"), "{m}");
+    assert!(e(r#"{"lateral_force": 1}"#).starts_with("unknown parameter 'lateral_force': valid names are propulsion, bending, lateral-force"));
+}
+
+#[wasm_bindgen_test]
+fn set_controls_sets_the_given_ones_and_checks_them_together() {
+    let mut sim = Simulation::new(num(&[("propulsion", 500.0), ("axial-shift", 1.0)])).unwrap();
+    sim.set_controls(num(&[("bending", 0.2), ("lateral-force", 30.0)])).unwrap();
+    let t = get(&sim.readout().unwrap(), "target");
+    assert_eq!(get(&t, "propulsion").as_f64(), Some(500.0), "the others keep their targets");
+    assert_eq!(get(&t, "axial-shift").as_f64(), Some(1.0));
+    assert_eq!(get(&t, "bending").as_f64(), Some(0.2));
+    assert_eq!(message(sim.set_controls(num(&[("bending", 0.0), ("propulsion", 5.0)])).unwrap_err()), "invalid propulsion = 5: valid range is [10, 2000] dyn");
+    assert_eq!(get(&get(&sim.readout().unwrap(), "target"), "bending").as_f64(), Some(0.2), "nothing set on an error");
+    assert!(message(sim.set_controls(num(&[("mass", 20.0)])).unwrap_err()).starts_with("unknown control 'mass'"));
+    assert!(message(sim.set_controls(JsValue::from_f64(1.0)).unwrap_err()).starts_with("invalid controls"));
+}
+
+#[wasm_bindgen_test]
+fn parse_control_reads_text_as_typed_and_never_clamps() {
+    assert_eq!(parse_control("bending", " 0.4 ").unwrap(), 0.4);
+    assert_eq!(parse_control("lateral-force", "-1.5e2").unwrap(), -150.0);
+    assert_eq!(parse_control("axial-shift", ".5").unwrap(), 0.5);
+    assert_eq!(message(parse_control("bending", "3").unwrap_err()), "invalid bending = 3: valid range is [-2, 2] rad");
+    for bad in ["abc", "", "0x10", "1,5", "Infinity", "1e", "--1", "."] {
+        assert_eq!(
+            message(parse_control("bending", bad).unwrap_err()),
+            format!("invalid bending = '{bad}': valid range is a number in [-2, 2] rad"),
+            "{bad:?}"
+        );
+    }
+    assert!(message(parse_control("wings", "1").unwrap_err()).starts_with("unknown control 'wings'"));
 }

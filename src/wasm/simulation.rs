@@ -1,7 +1,7 @@
 //! The model stepping in the browser: the `Simulation` facade (controls, time, frame buffer,
 //! COM trace, readouts, footfalls, pushes). Goals and schedules are in `steering.rs`.
 
-use super::convert::{control_spec, js_err, params_from_js, to_js};
+use super::convert::{control_spec, get_field, js_err, js_text, keys, number, params_from_js, to_js};
 use super::frame::{fill_frame, offsets, EVENTS_KEPT, TRACE_INTERVAL, TRACE_POINTS};
 use crate::model::dynamics;
 use crate::model::geometry::Limb;
@@ -131,10 +131,11 @@ impl Simulation {
 
 #[wasm_bindgen]
 impl Simulation {
-    /// A simulation from parameters (see `params_from_js`), starting with straight walking and
-    /// ramping the turning asymmetry in, as the paper's protocol does.
+    /// A simulation from parameters (a flat object of table names, or nested as `Params`;
+    /// missing values take their defaults), starting with straight walking and ramping the
+    /// turning asymmetry in, as the paper's protocol does. Call `free()` when done with it.
     #[wasm_bindgen(constructor)]
-    pub fn new(params: JsValue) -> Result<Simulation, JsError> {
+    pub fn new(#[wasm_bindgen(unchecked_optional_param_type = "ParamsInput")] params: JsValue) -> Result<Simulation, JsError> {
         Simulation::build(params_from_js(params)?).map_err(js_err)
     }
 
@@ -145,10 +146,10 @@ impl Simulation {
         Ok(())
     }
 
-    /// Set one control's target by its table name (`bending`, `lateral-force`, ...). The
-    /// model moves to it at a bounded rate.
+    /// Set one control's target by its table name (`bending`, `lateral-force`, ...), in the
+    /// control's unit. The model moves to it at a bounded rate.
     #[wasm_bindgen(js_name = setControl)]
-    pub fn set_control(&mut self, name: &str, value: f64) -> Result<(), JsError> {
+    pub fn set_control(&mut self, #[wasm_bindgen(unchecked_param_type = "ControlName")] name: &str, value: f64) -> Result<(), JsError> {
         let spec = control_spec(name)?;
         let mut p = Params { controls: *self.steering.target(), ..self.params };
         p.set(spec.id, value);
@@ -157,10 +158,19 @@ impl Simulation {
         Ok(())
     }
 
-    /// Set every control's target at once (an object with the table names).
+    /// Set several controls' targets at once, by their table names; the others keep theirs.
+    /// They are checked together: on an error none is set.
     #[wasm_bindgen(js_name = setControls)]
-    pub fn set_controls(&mut self, controls: JsValue) -> Result<(), JsError> {
-        let p = params_from_js(controls)?;
+    pub fn set_controls(&mut self, #[wasm_bindgen(unchecked_param_type = "Partial<Controls>")] controls: JsValue) -> Result<(), JsError> {
+        if !controls.is_object() || js_sys::Array::is_array(&controls) {
+            return Err(js_err(format!("invalid controls: expected an object of controls by name, got {}", js_text(&controls))));
+        }
+        let mut p = Params { controls: *self.steering.target(), ..self.params };
+        for name in keys(&controls) {
+            let spec = control_spec(&name)?;
+            p.set(spec.id, number(&get_field(&controls, &name), spec)?);
+        }
+        p.controls.validate_against(&p.body).map_err(js_err)?;
         self.steering.set_target(p.controls);
         Ok(())
     }
@@ -198,11 +208,13 @@ impl Simulation {
         self.params.numerics.dt
     }
 
+    /// Whether the model has fallen (it stays where it fell until `reset()`).
     pub fn failed(&self) -> bool {
         self.sim.failure().is_some()
     }
 
-    /// Refresh the frame buffer and return its address in wasm memory (`frameLayout` offsets).
+    /// Refresh the frame buffer and return its address in wasm memory: `frameLen()` f64 values
+    /// at `frameLayout()` offsets. A view over it goes stale when memory grows (views.js).
     #[wasm_bindgen(js_name = framePtr)]
     pub fn frame_ptr(&mut self) -> *const f64 {
         let snap = self.sim.snapshot();
@@ -210,12 +222,14 @@ impl Simulation {
         self.frame.as_ptr()
     }
 
+    /// Values in the frame buffer (`frameLayout().length`).
     #[wasm_bindgen(js_name = frameLen)]
     pub fn frame_len(&self) -> usize {
         self.frame.len()
     }
 
-    /// Address of the COM trace ring: `tracePoints` (x, y) pairs.
+    /// Address of the COM trace ring in wasm memory: `tracePoints` (x, y) pairs of f64 (cm),
+    /// a point every 0.02 s of simulated time.
     #[wasm_bindgen(js_name = tracePtr)]
     pub fn trace_ptr(&self) -> *const f64 {
         self.trace.as_ptr()
@@ -227,12 +241,14 @@ impl Simulation {
         self.trace_head
     }
 
+    /// Points written to the trace ring so far, at most `tracePoints`.
     #[wasm_bindgen(js_name = traceCount)]
     pub fn trace_count(&self) -> usize {
         self.trace_count
     }
 
     /// Live readouts from the last strides, the start-up stage and the failure, if any.
+    #[wasm_bindgen(unchecked_return_type = "Readout")]
     pub fn readout(&self) -> Result<JsValue, JsError> {
         let target = *self.steering.target();
         let reference = if target.turn_sign() < 0.0 { Limb::RF } else { Limb::LF };
@@ -273,7 +289,9 @@ impl Simulation {
         to_js(&r)
     }
 
-    /// Footfall events from position `from` of the run's record on (for the diagram).
+    /// Footfall events from position `from` of the run's record on (for the diagram); the
+    /// oldest are dropped after a few thousand, so an index may have gone.
+    #[wasm_bindgen(unchecked_return_type = "Footfall[]")]
     pub fn footfalls(&self, from: usize) -> Result<JsValue, JsError> {
         let start = from.saturating_sub(self.events_dropped);
         let out: Vec<FootfallOut> = self.sim.events()[start.min(self.sim.events().len())..]
@@ -289,12 +307,15 @@ impl Simulation {
         to_js(&out)
     }
 
-    /// The parameters this simulation was built from, with the current control targets.
+    /// The parameters this simulation was built from, with the current control targets
+    /// (valid input for `new Simulation()` and `runProtocol()`).
+    #[wasm_bindgen(unchecked_return_type = "Params")]
     pub fn params(&self) -> Result<JsValue, JsError> {
         to_js(&Params { controls: *self.steering.target(), ..self.params })
     }
 
-    /// Address of the trace's configuration tags: a `tracePoints` u8 ring parallel to the trace.
+    /// Address of the trace's configuration tags: a `tracePoints` u8 ring parallel to the trace
+    /// (`configurations()` tags: what the pilot was turning with at each point).
     #[wasm_bindgen(js_name = traceTagPtr)]
     pub fn trace_tag_ptr(&self) -> *const u8 {
         self.trace_tags.as_ptr()

@@ -1,7 +1,7 @@
 //! Goals and schedules on the browser's `Simulation`: the pilot on a course, and sequenced
 //! control changes.
 
-use super::convert::{get_field, js_err, js_text, number_field, to_js};
+use super::convert::{de_text, get_field, js_err, js_text, number_field, to_js};
 use super::simulation::Simulation;
 use crate::model::dynamics;
 use crate::model::geometry::unit;
@@ -60,7 +60,7 @@ impl Simulation {
     /// Hand the controls to the pilot, on a course laid out from the animal's current pose (see
     /// `goal_from_js`). A schedule that was running stops.
     #[wasm_bindgen(js_name = setGoal)]
-    pub fn set_goal(&mut self, goal: JsValue) -> Result<(), JsError> {
+    pub fn set_goal(&mut self, #[wasm_bindgen(unchecked_param_type = "Goal")] goal: JsValue) -> Result<(), JsError> {
         let (spec, policy) = goal_from_js(&goal, &self.sim, self.steering.target().propulsion)?;
         let pilot = Pilot::new(spec, policy, &self.sim).map_err(js_err)?;
         self.runner = None;
@@ -79,8 +79,8 @@ impl Simulation {
         }
     }
 
-    /// The course being followed: {points, arena, goal} (cm), or null.
-    #[wasm_bindgen(js_name = coursePath)]
+    /// The course being followed: {points, arena, goal} (cm, world frame), or null.
+    #[wasm_bindgen(js_name = coursePath, unchecked_return_type = "CoursePath | null")]
     pub fn course_path(&self) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
         struct Path {
@@ -99,10 +99,9 @@ impl Simulation {
     }
 
     /// The pilot's state, or null without a goal.
-    #[wasm_bindgen(js_name = steerStatus)]
+    #[wasm_bindgen(js_name = steerStatus, unchecked_return_type = "SteerStatus | null")]
     pub fn steer_status(&self) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
-        #[serde(rename_all = "camelCase")]
         struct Status {
             course: String,
             policy: String,
@@ -144,8 +143,8 @@ impl Simulation {
     /// Start a schedule now (times and touchdown counts from now); it overrides the sliders and
     /// any goal until it is cleared. Errors name the step, the field, the value and the range.
     #[wasm_bindgen(js_name = setSchedule)]
-    pub fn set_schedule(&mut self, schedule: JsValue) -> Result<(), JsError> {
-        let v: schedule::Value = serde_wasm_bindgen::from_value(schedule).map_err(|e| js_err(format!("invalid schedule: {e}")))?;
+    pub fn set_schedule(&mut self, #[wasm_bindgen(unchecked_param_type = "Schedule")] schedule: JsValue) -> Result<(), JsError> {
+        let v: schedule::Value = serde_wasm_bindgen::from_value(schedule).map_err(|e| js_err(format!("invalid schedule: {}", de_text(e))))?;
         let s = Schedule::from_value(&v, &self.params.body).map_err(js_err)?;
         self.clear_goal();
         self.runner = Some(Runner::new(s, &self.sim));
@@ -158,11 +157,10 @@ impl Simulation {
         self.runner = None;
     }
 
-    /// {steps, applied: [{index, trigger, triggerTime, at}], done}, or null.
-    #[wasm_bindgen(js_name = scheduleStatus)]
+    /// The schedule's state: {steps, applied: [{index, trigger, triggerTime, at}], done}, or null.
+    #[wasm_bindgen(js_name = scheduleStatus, unchecked_return_type = "ScheduleStatus | null")]
     pub fn schedule_status(&self) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
-        #[serde(rename_all = "camelCase")]
         struct AppliedOut {
             index: usize,
             trigger: String,

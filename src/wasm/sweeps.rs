@@ -14,9 +14,10 @@ use crate::model::strategy::Strategy;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// Run the paper's protocol (as `quadturn run --json`); `duration` (s) scales it.
-#[wasm_bindgen(js_name = runProtocol)]
-pub fn run_protocol(params: JsValue, duration: Option<f64>) -> Result<JsValue, JsError> {
+/// Run the paper's protocol (as `quadturn run --json`): straight walking, the turn ramped in,
+/// settling, then the measurement; `duration` (s) scales it from its default length.
+#[wasm_bindgen(js_name = runProtocol, unchecked_return_type = "Outcome")]
+pub fn run_protocol(#[wasm_bindgen(unchecked_param_type = "ParamsInput")] params: JsValue, duration: Option<f64>) -> Result<JsValue, JsError> {
     let p = params_from_js(params)?;
     let default = Protocol::for_params(&p);
     let protocol = match duration {
@@ -54,10 +55,9 @@ fn panel_from_js(request: &JsValue) -> Result<SweepSpec, JsError> {
 /// A panel's plan for the page: its grid (propulsion, intensity or t), the magnitudes of every
 /// cell column by column, as controls by their table names (positive turns left), and what the
 /// file of its results will say it is.
-#[wasm_bindgen(js_name = panelPlan)]
-pub fn panel_plan(request: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = panelPlan, unchecked_return_type = "PanelPlan")]
+pub fn panel_plan(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request: JsValue) -> Result<JsValue, JsError> {
     #[derive(Serialize)]
-    #[serde(rename_all = "camelCase")]
     struct Plan {
         kind: String,
         propulsion: Vec<f64>,
@@ -100,8 +100,8 @@ struct ColumnResult<'a> {
 
 /// Compute column `col` of a panel (cells sharing propulsion and axial shift, one warm-up):
 /// each cell's result equals `runProtocol` of that cell, and its `row` is the CLI's CSV row.
-#[wasm_bindgen(js_name = panelColumn)]
-pub fn panel_column(request: JsValue, col: usize) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = panelColumn, unchecked_return_type = "CellResult[]")]
+pub fn panel_column(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request: JsValue, col: usize) -> Result<JsValue, JsError> {
     let spec = panel_from_js(&request)?;
     let n = spec.intensity.len();
     if col >= spec.propulsion.len() {
@@ -117,7 +117,7 @@ pub fn panel_column(request: JsValue, col: usize) -> Result<JsValue, JsError> {
 /// same grid (its identity line, the header, the rows in cell order): `rows` are the `row`s of
 /// `panelColumn` results, in any order. With every cell it merges like a sweep's file.
 #[wasm_bindgen(js_name = panelCsv)]
-pub fn panel_csv(request: JsValue, rows: Vec<String>) -> Result<String, JsError> {
+pub fn panel_csv(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request: JsValue, rows: Vec<String>) -> Result<String, JsError> {
     let spec = panel_from_js(&request)?;
     let total = spec.cells().len();
     let mut indexed = Vec::with_capacity(rows.len());
@@ -136,7 +136,7 @@ pub fn panel_csv(request: JsValue, rows: Vec<String>) -> Result<String, JsError>
 /// The heatmap colour of `x` as 0xRRGGBB: `sequential` (viridis, x in [0, 1]) or `diverging`
 /// (RdBu, x in [-1, 1]), clamped; the figures' SVGs use the same table.
 #[wasm_bindgen(js_name = heatmapColour)]
-pub fn heatmap_colour(scale: &str, x: f64) -> Result<u32, JsError> {
+pub fn heatmap_colour(#[wasm_bindgen(unchecked_param_type = "'sequential' | 'diverging'")] scale: &str, x: f64) -> Result<u32, JsError> {
     let [r, g, b] = match scale {
         "sequential" => colour::sequential(x),
         "diverging" => colour::diverging(x),

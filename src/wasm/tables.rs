@@ -1,11 +1,11 @@
 //! The tables the page builds its controls from: the parameter table, presets, the frame
 //! layout, strategies, courses, policies, configurations and example schedules.
 
-use super::convert::{control_spec, js_err, to_js};
+use super::convert::{control_spec, decimal, js_err, to_js};
 use super::frame::{offsets, TRACE_POINTS};
 use crate::experiments::presets::PRESETS;
 use crate::model::dynamics::MAX_PUSH;
-use crate::model::params::{Controls, Group, Params, TABLE};
+use crate::model::params::{Controls, Group, ParamError, Params, TABLE};
 use crate::model::strategy::Strategy;
 use crate::steering::configuration::CONFIGURATIONS;
 use crate::steering::course::DEFAULT_RADIUS;
@@ -15,36 +15,50 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
 
-/// The parameter table: name, symbol, unit, default, range, step, group, doc of every parameter.
-#[wasm_bindgen(js_name = parameterTable)]
+/// The parameter table: name, symbol, unit, default, range, step, group and doc of every
+/// parameter (controls, body, numerics). Names, units and ranges everywhere come from it.
+#[wasm_bindgen(js_name = parameterTable, unchecked_return_type = "ParamRow[]")]
 pub fn parameter_table() -> Result<JsValue, JsError> {
     to_js(&TABLE)
 }
 
 /// The controls' rows of the parameter table, for the sliders.
-#[wasm_bindgen(js_name = controlTable)]
+#[wasm_bindgen(js_name = controlTable, unchecked_return_type = "ControlRow[]")]
 pub fn control_table() -> Result<JsValue, JsError> {
     let rows: Vec<_> = TABLE.iter().filter(|s| s.group == Group::Controls).collect();
     to_js(&rows)
 }
 
-/// Check one control value; the error names the parameter, the value and the valid range.
+/// Check one control value (in the control's unit); throws an Error naming the parameter, the
+/// value and the valid range ("invalid bending = 3: valid range is [-2, 2] rad").
 #[wasm_bindgen(js_name = checkControl)]
-pub fn check_control(name: &str, value: f64) -> Result<(), JsError> {
+pub fn check_control(#[wasm_bindgen(unchecked_param_type = "ControlName")] name: &str, value: f64) -> Result<(), JsError> {
     let spec = control_spec(name)?;
     let mut p = Params::default();
     p.set(spec.id, value);
     p.controls.validate_against(&p.body).map_err(js_err)
 }
 
-/// Presets for the regimes the paper discusses.
-#[wasm_bindgen]
+/// Read one control's value from text (an HTML attribute, a form field), checked as
+/// `checkControl` checks it: the number, or an Error naming the parameter, the text as given
+/// and the valid range ("invalid bending = 'abc': valid range is a number in [-2, 2] rad").
+/// Surrounding white space is ignored; nothing is clamped.
+#[wasm_bindgen(js_name = parseControl)]
+pub fn parse_control(#[wasm_bindgen(unchecked_param_type = "ControlName")] name: &str, text: &str) -> Result<f64, JsError> {
+    let spec = control_spec(name)?;
+    let value = decimal(text).ok_or_else(|| js_err(ParamError::text(spec.name, text, format!("a number in {}", spec.range_text()))))?;
+    check_control(name, value)?;
+    Ok(value)
+}
+
+/// Presets for the regimes the paper discusses, each with the regime it is in.
+#[wasm_bindgen(unchecked_return_type = "Preset[]")]
 pub fn presets() -> Result<JsValue, JsError> {
     to_js(&PRESETS)
 }
 
-/// Offsets into the frame buffer, by name.
-#[wasm_bindgen(js_name = frameLayout)]
+/// Offsets into the frame buffer (`Simulation.framePtr()`) and the trace ring's capacity, by name.
+#[wasm_bindgen(js_name = frameLayout, unchecked_return_type = "FrameLayout")]
 pub fn frame_layout() -> Result<JsValue, JsError> {
     use offsets::*;
     let pairs: Vec<(&str, usize)> = vec![
@@ -80,7 +94,7 @@ pub fn frame_layout() -> Result<JsValue, JsError> {
 }
 
 /// The turning strategies and their maxima (the paper's), for the figures view.
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "StrategyRow[]")]
 pub fn strategies() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Row {
@@ -93,8 +107,8 @@ pub fn strategies() -> Result<JsValue, JsError> {
     to_js(&rows)
 }
 
-/// Courses the pilot can follow.
-#[wasm_bindgen]
+/// Courses the pilot can follow (`Simulation.setGoal`).
+#[wasm_bindgen(unchecked_return_type = "CourseRow[]")]
 pub fn courses() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Row {
@@ -131,8 +145,8 @@ pub fn courses() -> Result<JsValue, JsError> {
     ])
 }
 
-/// The pilot's policies.
-#[wasm_bindgen]
+/// The pilot's policies (`Simulation.setGoal`).
+#[wasm_bindgen(unchecked_return_type = "PolicyRow[]")]
 pub fn policies() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Row {
@@ -155,7 +169,7 @@ pub fn policies() -> Result<JsValue, JsError> {
 }
 
 /// What the pilot can be turning with; `tag` colours the COM trace (0: no pilot).
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "ConfigurationRow[]")]
 pub fn configurations() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Row {
@@ -169,8 +183,8 @@ pub fn configurations() -> Result<JsValue, JsError> {
     to_js(&rows)
 }
 
-/// Example schedules: {id, name, description, start (controls), schedule (the object)}.
-#[wasm_bindgen(js_name = exampleSchedules)]
+/// Example schedules: {id, name, description, start (controls), text (JSON), schedule (parsed)}.
+#[wasm_bindgen(js_name = exampleSchedules, unchecked_return_type = "ExampleSchedule[]")]
 pub fn example_schedules() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Row {

@@ -7,10 +7,10 @@ import init, {
   Simulation, controlTable, presets as presetList, frameLayout, checkControl,
   courses, policies, configurations, exampleSchedules, pushLimit,
 } from '../pkg/quadturn.js';
-import { namedControls } from './play/state.js';
 import { PlayArea } from './play/play-area.js';
 import { readUrl, linkFor, CONTROL_NAMES } from './controls/url.js';
 import { bindShortcuts } from './controls/shortcuts.js';
+import { startControls } from './controls/defaults.js';
 import { SteerPanel } from './steering/steer.js';
 import { Pusher, PUSH_PER_CM, BUTTON_PUSH } from './steering/push.js';
 import { Ghost } from './steering/ghost.js';
@@ -20,15 +20,13 @@ import { bindTabs } from './tabs.js';
 
 const $ = (id) => document.getElementById(id);
 const SCREENS = ['walk', 'steer', 'figures', 'tour'];
-const AXIAL_DEFAULT = 1; // cm: the page starts in the regime where slow walking is stable
 
 async function main() {
   const wasm = await init();
   const rows = controlTable();
   const layout = frameLayout();
   const presets = presetList();
-  const defaults = Object.fromEntries(rows.map((r) => [r.name, r.default]));
-  defaults['axial-shift'] = AXIAL_DEFAULT;
+  const defaults = startControls(rows);
 
   // The link's settings, each checked by the model's own validation; read once.
   const url = readUrl(location.search, (name, value) => checkControl(name, value));
@@ -170,11 +168,11 @@ async function main() {
   new Tour($('screen-tour'), {
     presets,
     show(p) {
-      play.load(namedControls(p.controls));
+      play.load(p.controls);
       play.setSpeed(1);
       if (!play.loop.playing) play.loop.setPlaying(true);
     },
-    add: (p) => play.setManual(namedControls(p.controls)),
+    add: (p) => play.setManual(p.controls),
   });
 
   // Projector mode: the root's class, which sets the sizes (style.css) and the palettes.

@@ -80,7 +80,7 @@ function touchDrag(row, input) {
   row.addEventListener('pointercancel', () => { g = null; });
 }
 
-const rangeText = (row) => `${row.min_exclusive ? '(' : '['}${row.min}, ${row.max}${row.max_exclusive ? ')' : ']'} ${row.unit}`;
+const rangeText = (row) => `${row.minExclusive ? '(' : '['}${row.min}, ${row.max}${row.maxExclusive ? ')' : ']'} ${row.unit}`;
 
 export class ControlPanel {
   /**
@@ -98,11 +98,12 @@ export class ControlPanel {
     this.inputs = {};
     this.outputs = {};
     this.against = {}; // the turning sliders' "against the turn" boxes
+    this.wraps = {};
     this.left = root.querySelector('#turn-left');
     this.rightBox = root.querySelector('#turn-right');
     const box = root.querySelector('.sliders');
-    for (const row of rows) box.append(this.build(row, shown.includes(row.name)));
-    root.querySelector('.turn').hidden = !shown.some((n) => TURNING.includes(n));
+    for (const row of rows) box.append(this.build(row));
+    this.setShown(shown);
     for (const radio of [this.left, this.rightBox]) {
       radio.addEventListener('change', () => {
         for (const name of TURNING) this.show(name);
@@ -111,12 +112,19 @@ export class ControlPanel {
     }
   }
 
-  build(row, visible) {
+  /** Show these sliders (names), and the turn direction if one of them turns; the others keep
+   * their values, out of sight. */
+  setShown(shown) {
+    for (const row of this.rows) this.wraps[row.name].hidden = !shown.includes(row.name);
+    this.root.querySelector('.turn').hidden = !shown.some((n) => TURNING.includes(n));
+  }
+
+  build(row) {
     const words = CONTROL_WORDS[row.name] ?? { label: row.name, name: row.name, short: row.doc, paper: row.name, more: '' };
     const id = `ctl-${row.name}`;
     const turning = TURNING.includes(row.name);
     const min = turning ? 0 : row.min;
-    const max = row.max_exclusive ? row.max - row.step : row.max;
+    const max = row.maxExclusive ? row.max - row.step : row.max;
     const out = el('output', { id: `${id}-value`, 'for': id });
     const input = el('input', { type: 'range', id, min: String(min), max: String(max), step: String(row.step), 'aria-describedby': `${id}-doc` });
     const info = el('div', { id: `${id}-info`, class: 'info-pop', popover: 'auto', role: 'dialog', 'aria-label': `About ${words.name}` },
@@ -133,7 +141,7 @@ export class ControlPanel {
       el('div', { class: 'slider-row' }, input),
       el('p', { class: 'doc', id: `${id}-doc` }, words.short),
       info);
-    wrap.hidden = !visible;
+    this.wraps[row.name] = wrap;
     touchDrag(wrap.querySelector('.slider-row'), input);
     input.addEventListener('input', () => {
       this.show(row.name);

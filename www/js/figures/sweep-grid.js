@@ -135,7 +135,7 @@ export function cellText(grid, col, row, result) {
     parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, 'stable');
   } else {
     const why = (result.failure ?? 'unstable').replace(/_/g, ' ');
-    const when = Number.isFinite(result.failure_time) ? ` at t = ${fmt(result.failure_time, 1, 's')}` : '';
+    const when = Number.isFinite(result.failureTime) ? ` at t = ${fmt(result.failureTime, 1, 's')}` : '';
     parts.push('curvature –', `fell: ${why}${when}`);
   }
   return parts.join(' · ');

@@ -58,10 +58,10 @@ export class Measures {
       radius = Math.abs(k) > 1000 ? 'straight (> 10 m)' : `${fmt(Math.abs(k), 1, 'cm')} ${k < 0 ? 'right' : 'left'}`;
     }
     this.set('out-radius', radius);
-    this.set('out-stride', fmt(r.stride_frequency, 2, 'Hz'));
-    ['lf', 'rf', 'lh', 'rh'].forEach((limb, i) => this.set(`out-duty-${limb}`, fmt(r.duty_factors[i], 2, '')));
-    this.set('out-ratio-fore', fmt(r.duty_ratio_fore, 2, ''));
-    this.set('out-ratio-hind', fmt(r.duty_ratio_hind, 2, ''));
+    this.set('out-stride', fmt(r.strideFrequency, 2, 'Hz'));
+    ['lf', 'rf', 'lh', 'rh'].forEach((limb, i) => this.set(`out-duty-${limb}`, fmt(r.dutyFactors[i], 2, '')));
+    this.set('out-ratio-fore', fmt(r.dutyRatioFore, 2, ''));
+    this.set('out-ratio-hind', fmt(r.dutyRatioHind, 2, ''));
   }
 
   timings(t) {

@@ -6,7 +6,7 @@
 // Data flows one way: controls -> model (Simulation) -> state (frame views, readout) -> drawing.
 
 import { PLAY_AREA_HTML } from './markup.js';
-import { StateViews, namedControls } from './state.js';
+import { StateViews } from '../../pkg/views.js';
 import { Loop } from './loop.js';
 import { Renderer } from './draw.js';
 import { Footfalls } from './footfall.js';
@@ -140,7 +140,7 @@ export class PlayArea {
     select.addEventListener('change', () => {
       const p = list.find((x) => x.id === select.value);
       if (!p) return;
-      this.load(namedControls(p.controls));
+      this.load(p.controls);
       select.value = p.id;
       this.$('preset-description').textContent = p.description;
     });
@@ -164,7 +164,7 @@ export class PlayArea {
   /** Manual control again: the sliders take the model's targets (the controls last in use). */
   handBack() {
     this.lock(null);
-    const c = namedControls(this.sim.readout().target);
+    const c = this.sim.readout().target;
     this.panel.set(c);
     this.renderer.set({ propulsion: c.propulsion });
     this.hooks.changed(this.panel.values());
@@ -313,7 +313,7 @@ export class PlayArea {
     const driven = r.mode === 'manual' ? null : r.mode;
     if (driven) {
       this.lock(driven);
-      this.panel.set(namedControls(r.applied));
+      this.panel.set(r.applied);
     } else if (this.locked) {
       this.handBack();
     }

@@ -2,7 +2,7 @@
 // side with its own controls or its own goal policy, drawn faded on the same canvas. It steps
 // in the same loop as the model, so both see the same simulated time.
 
-import { StateViews, namedControls } from '../play/state.js';
+import { StateViews } from '../../pkg/views.js';
 import { CONTROL_WORDS } from '../controls/labels.js';
 
 
@@ -43,7 +43,7 @@ export class Ghost {
       label.htmlFor = id;
       label.textContent = `${CONTROL_WORDS[row.name]?.name ?? row.name} (${row.unit})`;
       const input = document.createElement('input');
-      const edge = row.max_exclusive ? row.step : 0;
+      const edge = row.maxExclusive ? row.step : 0;
       Object.assign(input, {
         type: 'number', id, step: String(row.step), inputMode: 'decimal',
         min: String(row.min < 0 ? row.min + edge : row.min), max: String(row.max - edge),
@@ -80,7 +80,7 @@ export class Ghost {
       this.remove();
       return;
     }
-    const applied = namedControls(main.readout().applied);
+    const applied = main.readout().applied;
     for (const row of this.rows) this.inputs[row.name].value = String(+applied[row.name].toFixed(3));
     const goal = policy || (spec && spec.policy);
     this.label = goal ? `ghost: ${this.steer.policyName(goal)}` : 'ghost';

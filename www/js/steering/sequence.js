@@ -2,7 +2,6 @@
 // n-th touchdown (Simulation.setSchedule), edited as JSON, run from a reset, and followed as
 // its steps are applied. The schedule's timing is the model's; this module asks and shows.
 
-import { namedControls } from '../play/state.js';
 
 function setText(set) {
   return Object.entries(set ?? {}).map(([k, v]) => `${k} ${v}`).join(', ');
@@ -36,14 +35,14 @@ export class SequencePanel {
     this.$('seq-description').textContent = x.description;
     this.$('seq-json').value = JSON.stringify(x.schedule, null, 2);
     const c = x.start;
-    this.$('seq-start-text').textContent = `propulsion ${c.propulsion} dyn, axial shift ${c.axial_shift} cm`
-      + (c.bending || c.lateral_force || c.lateral_shift ? ', with a turn' : ', straight');
+    this.$('seq-start-text').textContent = `propulsion ${c.propulsion} dyn, axial shift ${c['axial-shift']} cm`
+      + (c.bending || c['lateral-force'] || c['lateral-shift'] ? ', with a turn' : ', straight');
     this.error('');
   }
 
   /** The example's starting controls, under the sliders' names. */
   startControls() {
-    return namedControls(this.examples.find((e) => e.id === this.$('seq-example').value).start);
+    return { ...this.examples.find((e) => e.id === this.$('seq-example').value).start };
   }
 
   /** Parse the text, check it on a throwaway copy of the model, then reset and run it. */
