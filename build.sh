@@ -90,15 +90,17 @@ crate_version() {
     awk -F'"' '/^version = / { print $2; exit }' Cargo.toml
 }
 
-# dist/: the page and the JS package (dist/pkg/, which `npm pack` turns into a tarball), a folder
-# any static host can serve as it is.
+# dist/: the page, the <quadturn-sim> element and the JS package (dist/pkg/, which `npm pack`
+# turns into a tarball), a folder any static host can serve as it is.
 build_web() {
     need_wasm_target
     need_wasm_bindgen
     cargo build --profile wasm --lib --target wasm32-unknown-unknown
     rm -rf dist
     mkdir -p dist/pkg
-    cp -R www/index.html www/style.css www/js dist/
+    cp -R www/index.html www/style.css www/play-area.css www/js dist/
+    # The element, its declarations and styles, and a companion page that uses it.
+    cp www/quadturn-sim.js www/quadturn-sim.d.ts www/quadturn-sim.css www/embed-example.html www/embed-example.css dist/
     wasm-bindgen --target web --remove-name-section --remove-producers-section \
         --out-dir dist/pkg target/wasm32-unknown-unknown/wasm/quadturn.wasm
     # The package's types: wasm-bindgen's declarations with the data objects of

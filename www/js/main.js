@@ -45,8 +45,8 @@ async function main() {
     rows,
     start,
     shown: embed ? url.shown ?? CONTROL_NAMES : CONTROL_NAMES,
-    presets: embed ? null : presets,
-    footfall: !embed,
+    presets,
+    compact: embed,
     hooks: {
       scene: () => ({ ghost: ghost.scene(), course: steer.coursePath }),
       advance: (s) => ghost.advance(s),

@@ -19,8 +19,15 @@ export class Loop {
     this.last = null;
     this.modelMs = [];
     this.drawMs = [];
+    this.stopped = false;
     this.frame = this.frame.bind(this);
-    requestAnimationFrame(this.frame);
+    this.request = requestAnimationFrame(this.frame);
+  }
+
+  /** Stop for good: no more frames (the model can then be freed). */
+  stop() {
+    this.stopped = true;
+    cancelAnimationFrame(this.request);
   }
 
   setSpeed(speed) {
@@ -52,10 +59,11 @@ export class Loop {
   }
 
   frame(now) {
+    if (this.stopped) return;
     const real = this.last === null ? 0 : Math.min((now - this.last) / 1000, MAX_FRAME);
     this.last = now;
     if (this.held) {
-      requestAnimationFrame(this.frame);
+      this.request = requestAnimationFrame(this.frame);
       return;
     }
     const t0 = performance.now();
@@ -72,7 +80,7 @@ export class Loop {
     const t2 = performance.now();
     record(this.modelMs, t1 - t0);
     record(this.drawMs, t2 - t1);
-    requestAnimationFrame(this.frame);
+    this.request = requestAnimationFrame(this.frame);
   }
 
   /** Mean milliseconds per frame spent in the model and in drawing, over the last frames (a

@@ -28,12 +28,17 @@ const LOCK_TEXT = {
 
 const noop = () => {};
 
+/** The measures under the view, by name (their outputs are #out-NAME). */
+export const MEASURES = ['speed', 'curvature', 'radius'];
+
 export class PlayArea {
   /**
    * @param {HTMLElement} root an empty element to build the play area in
    * @param {object} o Simulation (the wasm class), memory (the wasm memory), layout
    *   (frameLayout()), rows (controlTable()), start (controls to start from), shown (names of
-   *   the sliders to show), presets (presets() or null for none), footfall (bool), hooks:
+   *   the sliders to show), presets (presets() or null for none), footfall (bool), compact
+   *   (bool: the play area alone in a small frame, as the page's embed and the <quadturn-sim>
+   *   element show it: no presets, no footfall strip, the sliders beside the view), hooks:
    *   { scene() -> {ghost, course}, advance(s), step(), readout(r), state(r) -> text|null,
    *     reset() to stop what drives the model before a reset, stop() for the Stop button by
    *     locked sliders, changed(controls) after a change by hand, tap({x, y}) with the goal tool,
@@ -44,6 +49,7 @@ export class PlayArea {
     this.hooks = { scene: () => ({}), advance: noop, step: noop, readout: noop, state: () => null, reset: noop, stop: noop, changed: noop, tap: noop, pushDrag: () => '', pushDrop: noop, toolChanged: noop, ...o.hooks };
     this.layout = o.layout;
     root.classList.add('play-area');
+    root.classList.toggle('compact', Boolean(o.compact));
     root.innerHTML = PLAY_AREA_HTML;
     this.$ = (id) => root.querySelector(`#${id}`);
 
@@ -63,8 +69,8 @@ export class PlayArea {
     });
     this.panel.set(o.start);
     this.renderer.set({ propulsion: o.start.propulsion });
-    root.querySelector('.pa-footfall').hidden = o.footfall === false;
-    this.presets(o.presets);
+    root.querySelector('.pa-footfall').hidden = o.footfall === false || Boolean(o.compact);
+    this.presets(o.compact ? null : o.presets);
 
     this.loop = new Loop({
       advance: (s) => {
@@ -121,6 +127,25 @@ export class PlayArea {
   setManual(c) {
     this.panel.set(c);
     this.apply(this.panel.values());
+  }
+
+  /** Controls given exactly (an element's attributes, already checked one by one): the model
+   * takes them as they are, together (an error leaves every target as it was), and the sliders
+   * show them as near as their steps allow. */
+  setExact(c) {
+    this.sim.setControls(c);
+    this.panel.set(c);
+    if (c.propulsion !== undefined) this.renderer.set({ propulsion: c.propulsion });
+  }
+
+  /** Show these sliders only (names of controls). */
+  setShown(names) {
+    this.panel.setShown(names);
+  }
+
+  /** Show these of the measures under the view only: any of speed, curvature, radius. */
+  showMeasures(names) {
+    for (const name of MEASURES) this.$(`out-${name}`).closest('.m').hidden = !names.includes(name);
   }
 
   /** Manual control from a reset with these controls. */
@@ -344,5 +369,18 @@ export class PlayArea {
     this.clearPreset();
     this.notice('');
     this.restart();
+  }
+
+  // ---------------------------------------------------------------- the end
+
+  /** Stop the loop and the readouts, free the model and empty the root: the play area is gone
+   * (an element removed from its page). */
+  destroy() {
+    this.loop.stop();
+    clearInterval(this.readTimer);
+    clearInterval(this.perfTimer);
+    this.sim.free();
+    this.sim = null;
+    this.root.replaceChildren();
   }
 }
