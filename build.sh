@@ -111,7 +111,18 @@ build_web() {
     rm dist/pkg/quadturn_bg.wasm.d.ts
     cp www/package/views.js www/package/views.d.ts dist/pkg/
     sed "s/@VERSION@/$(crate_version)/" www/package/package.json > dist/pkg/package.json
+    cp docs/API.md dist/pkg/README.md
     say "dist/ is ready ($(wc -c < dist/pkg/quadturn_bg.wasm) bytes of wasm)"
+}
+
+# The JS package's tests: tsc from npm (tests/types, its lockfile), the tarball installed with
+# npm into a scratch folder and imported under Node, the declarations against what the wasm
+# returns, and the typed example.
+need_typescript() {
+    if [ ! -x tests/types/node_modules/.bin/tsc ]; then
+        say "installing TypeScript (tests/types, from its lockfile)"
+        (cd tests/types && npm ci --no-audit --no-fund --silent)
+    fi
 }
 
 case "${1:-build}" in
@@ -140,6 +151,8 @@ case "${1:-build}" in
         need_wasm_pack
         need_wasm_bindgen
         wasm-pack test --node --release
+        need_typescript
+        QUADTURN_DIST="$PWD/dist" node --test tests/types/
         need_chromium
         mkdir -p test-artifacts
         QUADTURN_DIST="$PWD/dist" node --test tests/e2e/
