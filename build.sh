@@ -85,17 +85,44 @@ test_python() {
     "$venv/bin/python" -m pytest -q python/tests
 }
 
-# dist/: the page and the wasm package, a folder any static host can serve as it is.
+# The crate's version (Cargo.toml), for the JS package.
+crate_version() {
+    awk -F'"' '/^version = / { print $2; exit }' Cargo.toml
+}
+
+# dist/: the page, the <quadturn-sim> element and the JS package (dist/pkg/, which `npm pack`
+# turns into a tarball), a folder any static host can serve as it is.
 build_web() {
     need_wasm_target
     need_wasm_bindgen
     cargo build --profile wasm --lib --target wasm32-unknown-unknown
     rm -rf dist
     mkdir -p dist/pkg
-    cp -R www/index.html www/style.css www/js dist/
-    wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section \
+    cp -R www/index.html www/style.css www/play-area.css www/js dist/
+    # The element, its declarations and styles, and a companion page that uses it.
+    cp www/quadturn-sim.js www/quadturn-sim.d.ts www/quadturn-sim.css www/embed-example.html www/embed-example.css dist/
+    wasm-bindgen --target web --remove-name-section --remove-producers-section \
         --out-dir dist/pkg target/wasm32-unknown-unknown/wasm/quadturn.wasm
+    # The package's types: wasm-bindgen's declarations with the data objects of
+    # src/wasm/types.d.ts. Its InitOutput lists the raw wasm exports, whose externref arguments
+    # it types `any`; nobody calls them, so `unknown` says as much. The raw module's own
+    # declarations are for bundlers importing the .wasm, which --target web does not do.
+    sed -i '/^export interface InitOutput/,/^}/ s/\bany\b/unknown/g' dist/pkg/quadturn.d.ts
+    rm dist/pkg/quadturn_bg.wasm.d.ts
+    cp www/package/views.js www/package/views.d.ts dist/pkg/
+    sed "s/@VERSION@/$(crate_version)/" www/package/package.json > dist/pkg/package.json
+    cp docs/API.md dist/pkg/README.md
     say "dist/ is ready ($(wc -c < dist/pkg/quadturn_bg.wasm) bytes of wasm)"
+}
+
+# The JS package's tests: tsc from npm (tests/types, its lockfile), the tarball installed with
+# npm into a scratch folder and imported under Node, the declarations against what the wasm
+# returns, and the typed example.
+need_typescript() {
+    if [ ! -x tests/types/node_modules/.bin/tsc ]; then
+        say "installing TypeScript (tests/types, from its lockfile)"
+        (cd tests/types && npm ci --no-audit --no-fund --silent)
+    fi
 }
 
 case "${1:-build}" in
@@ -124,6 +151,8 @@ case "${1:-build}" in
         need_wasm_pack
         need_wasm_bindgen
         wasm-pack test --node --release
+        need_typescript
+        QUADTURN_DIST="$PWD/dist" node --test tests/types/
         need_chromium
         mkdir -p test-artifacts
         QUADTURN_DIST="$PWD/dist" node --test tests/e2e/

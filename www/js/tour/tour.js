@@ -34,14 +34,12 @@ export class Tour {
   /**
    * @param {HTMLElement} root the tour's panel
    * @param {object} o presets (the model's list); show(preset) puts the model in that regime
-   *   from a reset; add(preset) gives the model that preset's controls as it walks
+   *   from a reset
    */
-  constructor(root, { presets, show, add }) {
+  constructor(root, { presets, show }) {
     this.$ = (id) => root.querySelector(`#${id}`);
-    const find = (id) => presets.find((p) => p.id === id);
-    this.steps = STEPS.map((s) => ({ ...s, regime: find(s.preset), next: s.then ? find(s.then) : null })).filter((s) => s.regime);
+    this.steps = STEPS.map((s) => ({ ...s, regime: presets.find((p) => p.id === s.preset) })).filter((s) => s.regime);
     this.show = show;
-    this.add = add;
     this.i = 0;
     this.$('tour-prev').addEventListener('click', () => this.go(this.i - 1));
     this.$('tour-next').addEventListener('click', () => this.go(this.i + 1));
@@ -49,12 +47,6 @@ export class Tour {
       const s = this.steps[this.i];
       this.show(s.regime);
       this.$('tour-result').textContent = `${s.regime.name}: watch the speed and the curvature under the view.`;
-      this.$('tour-then').hidden = !s.next;
-    });
-    this.$('tour-then').addEventListener('click', () => {
-      const s = this.steps[this.i];
-      this.add(s.next);
-      this.$('tour-result').textContent = `${s.next.name}: ${s.next.description}`;
     });
     this.go(0);
   }
@@ -67,8 +59,6 @@ export class Tour {
     this.$('tour-claim').textContent = s.claim;
     this.$('tour-watch').textContent = `What to look for: ${s.regime.description}`;
     this.$('tour-result').textContent = '';
-    this.$('tour-then').textContent = s.thenLabel ?? '';
-    this.$('tour-then').hidden = true;
     this.$('tour-prev').disabled = this.i === 0;
     this.$('tour-next').disabled = this.i === this.steps.length - 1;
   }
