@@ -23,11 +23,13 @@ function timed(args) {
 }
 
 const run = ['run', '--propulsion', '330', '--lateral-force', '100', '--axial-shift', '1', '--duration', '30', '--json'];
-timed(run);
+// The 30-s protocol and, from its warm-up, the straight baseline the turn is judged against.
+const { protocol } = JSON.parse(timed(run).out);
+const simulated = 2 * (protocol.warmup + protocol.ramp + protocol.settle + protocol.measure) - protocol.warmup;
 const times = Array.from({ length: 21 }, () => timed(run).s);
 const t = median(times);
 console.log(`quadturn run --duration 30 --json (standard controls): median ${(t * 1e3).toFixed(2)} ms per process, `
-  + `${(30 / t).toFixed(0)}x real time (21 processes)`);
+  + `${(30 / t).toFixed(0)}x the protocol's 30 s, ${(simulated / t).toFixed(0)}x real time for the ${simulated.toFixed(1)} s simulated with the baseline (21 processes)`);
 
 const dir = mkdtempSync(join(tmpdir(), 'quadturn-bench-'));
 try {

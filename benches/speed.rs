@@ -28,7 +28,10 @@ fn main() {
     p.controls.axial_shift = 1.0;
     let protocol = Protocol::for_params(&p).scaled_to(10.0).unwrap();
     let reps = 41;
-    println!("standard run: propulsion 330 dyn, lateral force 100 dyn, axial shift 1 cm, 10 s simulated");
+    // The run simulates its 10-s protocol and, from the shared warm-up, its straight baseline
+    // (docs/MODEL.md point 13): that much simulated time per wall second.
+    let simulated = 2.0 * protocol.total() - protocol.warmup;
+    println!("standard run: propulsion 330 dyn, lateral force 100 dyn, axial shift 1 cm; a 10-s protocol and its straight baseline, {simulated:.2} s simulated");
     println!("{:>10} {:>12} {:>14} {:>8} {:>8} {:>13} {:>12}", "dt (s)", "median (ms)", "x real time", "steps", "events", "trial steps", "curvature");
     for dt in [p.numerics.dt, p.numerics.dt / 2.0, p.numerics.dt / 4.0] {
         let q = Params { numerics: quadturn::model::params::Numerics { dt }, ..p };
@@ -46,7 +49,7 @@ fn main() {
             "{:>10} {:>12.3} {:>14.0} {:>8} {:>8} {:>13} {:>12.6}",
             dt,
             t * 1e3,
-            10.0 / t,
+            simulated / t,
             s.steps,
             s.events_located,
             s.locate_steps,

@@ -26,9 +26,12 @@ for (let i = 0; i < 41; i++) {
   times.push((performance.now() - t0) / 1e3);
 }
 const wasm = median(times);
+// The 10-s protocol and, from its warm-up, the straight baseline every turn is judged against.
+const { warmup, ramp, settle, measure } = outcome.protocol;
+const simulated = 2 * (warmup + ramp + settle + measure) - warmup;
 const size = readFileSync(resolve(dist, 'pkg/quadturn_bg.wasm')).length;
 console.log(`wasm (Node ${process.versions.node}): standard run median ${(wasm * 1e3).toFixed(3)} ms `
-  + `(${(10 / wasm).toFixed(0)}x real time), curvature ${outcome.curvature.toFixed(6)}, wasm file ${(size / 1024).toFixed(0)} KB`);
+  + `(${(simulated / wasm).toFixed(0)}x real time, ${simulated.toFixed(2)} s simulated), curvature ${outcome.curvature.toFixed(6)}, wasm file ${(size / 1024).toFixed(0)} KB`);
 if (existsSync(nativeFile)) {
   const native = JSON.parse(readFileSync(nativeFile, 'utf8'));
   const same = native.curvature === outcome.curvature ? 'the same curvature bit for bit' : `curvature differs: native ${native.curvature}`;

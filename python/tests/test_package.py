@@ -54,7 +54,9 @@ def test_the_stubs_describe_the_native_module():
 
 
 def test_reproduce_fig8_gives_the_clis_fig8(cli, tmp_path):
-    # `quadturn figures --grid 4` draws Fig. 8 from a 4 x 4 grid per strategy and axial shift.
+    # `quadturn figures --grid 4` draws Fig. 8 from a 4 x 4 grid per strategy and axial shift,
+    # keeping the points that hold with every protocol phase doubled (confirmed maxima): every
+    # one of them is in the Python envelope, with the same value.
     cli("figures", "--out", tmp_path / "cli", "--grid", 4)
     out = subprocess.run(
         [sys.executable, str(REPO / "examples" / "python" / "reproduce_fig8.py"), "--grid", "4", "--out", str(tmp_path / "py")],
@@ -64,7 +66,8 @@ def test_reproduce_fig8_gives_the_clis_fig8(cli, tmp_path):
     assert out.returncode == 0, out.stderr
     read = lambda p: [(r["strategy"], r["axial_shift"], float(r["speed_bin_centre"]), float(r["max_curvature"])) for r in csv.DictReader(open(p))]
     expected = read(tmp_path / "cli" / "fig8.csv")
-    assert read(tmp_path / "py" / "fig8.csv") == expected and len(expected) > 10
+    got = read(tmp_path / "py" / "fig8.csv")
+    assert len(expected) > 10 and set(expected) <= set(got), sorted(set(expected) - set(got))
     try:
         import matplotlib  # noqa: F401
     except ImportError:

@@ -86,7 +86,7 @@ BAD = [
     (dict(propulsion=330, lateral_shift=1), "invalid lateral_shift = 1: valid range is (-1, 1) cm"),
     (
         dict(propulsion=330, lateral_shift=0.6, half_width=0.5),
-        "invalid lateral_shift = 0.6: valid range is (-0.5, 0.5) cm (|lateral shift| must stay below the half width h)",
+        "invalid lateral_shift = 0.6: valid range is (-0.5, 0.5) cm (for this body's half width)",
     ),
     (dict(propulsion=330, dt=0.1), "invalid dt = 0.1: valid range is [1e-5, 0.01] s"),
     (dict(propulsion=330, duration=0), "invalid duration = 0: valid range is (0, 100000] s"),

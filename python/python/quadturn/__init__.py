@@ -12,7 +12,7 @@ lateral shift turn left; positive curvature is a left turn.
     >>> import quadturn
     >>> r = quadturn.run(propulsion=330, lateral_force=100, axial_shift=1)
     >>> r["stable"], round(r["curvature"], 4)
-    (True, 0.0662)
+    (True, 0.0685)
 
 - ``parameters()``: the parameter table (name, symbol, unit, default, range, meaning).
 - ``run(...)``: one run of the paper's protocol, as ``quadturn run --json`` plus the footfalls.

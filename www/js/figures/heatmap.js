@@ -105,7 +105,7 @@ export function render(ctx, w, h, dpr, view) {
   const cTicks = range ? niceTicks(range.lo, range.hi, Math.max(2, Math.min(8, Math.round(barH / (f * 3))))) : null;
   const signed = Boolean(grid.opposed); // the net turn goes either way: signs on the bar
   const cLabels = cTicks ? cTicks.ticks.map((v) => tickText(v, cTicks.step, signed)) : [];
-  const cLabelW = Math.max(ctx.measureText('unstable').width, ...cLabels.map((s) => ctx.measureText(s).width));
+  const cLabelW = Math.max(ctx.measureText('not steady').width, ...cLabels.map((s) => ctx.measureText(s).width));
   const barW = 16;
   const right = Math.ceil(18 + barW + 8 + cLabelW + 10 + f * 1.3);
   const pw = Math.max(20, w - left - right);
@@ -141,6 +141,19 @@ export function render(ctx, w, h, dpr, view) {
   ctx.imageSmoothingEnabled = false;
   ctx.drawImage(cells, snap(left), snap(top), snap(left + pw) - snap(left), snap(top + ph) - snap(top));
   if (anyFell) hatch(ctx, fell, L, dpr);
+  // A dot on the cells that stood but are no steady turn (not gait-locked, or wandering): the
+  // figures count none of them (docs/MODEL.md point 13).
+  const dot = Math.max(1.5, Math.min(cw, ch) * 0.18);
+  ctx.fillStyle = P.text;
+  for (let col = 0; col < n; col++) {
+    (view.results[col] ?? []).forEach((r, row) => {
+      if (!coloured(r) || r.steady) return;
+      const [x, y, cwPx, chPx] = cellRect(col, row);
+      ctx.beginPath();
+      ctx.arc(x + cwPx / 2, y + chPx / 2, dot, 0, 2 * Math.PI);
+      ctx.fill();
+    });
+  }
   ctx.lineWidth = 1;
   ctx.strokeStyle = P.text;
   ctx.strokeRect(snap(left) - 0.5, snap(top) - 0.5, snap(pw) + 1, snap(ph) + 1);
@@ -207,6 +220,10 @@ export function render(ctx, w, h, dpr, view) {
   ctx.strokeRect(bx - 0.5, ky - 0.5, barW + 1, f * 1.2 + 1);
   ctx.fillStyle = P.text;
   ctx.fillText('unstable', bx + barW + 8, ky + f * 0.6);
+  ctx.beginPath();
+  ctx.arc(bx + barW / 2, ky + f * 2.2, Math.max(2, f * 0.22), 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.fillText('not steady', bx + barW + 8, ky + f * 2.2);
   ctx.save();
   ctx.translate(w - 6 - f * 0.6, top + barH / 2);
   ctx.rotate(Math.PI / 2);

@@ -115,6 +115,13 @@ export function describe(grid, results) {
   return `${what}; axial shift ${short(grid.axialShift)} cm; ${grid.n} × ${grid.n} grid, propulsion ${p0}–${p1} dyn (≈ ${speeds}); ${count}.`;
 }
 
+/** Why a stable cell is no steady turn (docs/MODEL.md point 13), in words. */
+function whyNotSteady(r) {
+  if (!r.gaitLocked) return 'its limbs do not step 1:1';
+  if (!r.straightBaseline) return 'its straight walk at this speed is not a straight 1:1 walk';
+  return 'its curvature wanders stride to stride';
+}
+
 /** The readout for one cell: its parameters and what the model did there. */
 export function cellText(grid, col, row, result) {
   const c = cellControls(grid, col, row);
@@ -132,7 +139,7 @@ export function cellText(grid, col, row, result) {
     const radius = Number.isFinite(k) && Math.abs(k) > 1e-3 ? `, radius ${fmt(1 / Math.abs(k), 1, 'cm')}` : '';
     // No side for a curvature that shows as 0.0000.
     const turn = Number.isFinite(k) && Number(k.toFixed(4)) !== 0 ? ` (${side(k)} turn)` : '';
-    parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, 'stable');
+    parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, result.steady ? 'a steady turn' : `stable, but no steady turn (${whyNotSteady(result)})`);
   } else {
     const why = (result.failure ?? 'unstable').replace(/_/g, ' ');
     const when = Number.isFinite(result.failureTime) ? ` at t = ${fmt(result.failureTime, 1, 's')}` : '';
