@@ -31,7 +31,9 @@ fn main() {
     // The run simulates its 10-s protocol and, from the shared warm-up, its straight baseline
     // (docs/MODEL.md point 13): that much simulated time per wall second.
     let simulated = 2.0 * protocol.total() - protocol.warmup;
-    println!("standard run: propulsion 330 dyn, lateral force 100 dyn, axial shift 1 cm; a 10-s protocol and its straight baseline, {simulated:.2} s simulated");
+    println!(
+        "standard run: propulsion 330 dyn, lateral force 100 dyn, axial shift 1 cm; a 10-s protocol and its straight baseline, {simulated:.2} s simulated"
+    );
     println!("{:>10} {:>12} {:>14} {:>8} {:>8} {:>13} {:>12}", "dt (s)", "median (ms)", "x real time", "steps", "events", "trial steps", "curvature");
     for dt in [p.numerics.dt, p.numerics.dt / 2.0, p.numerics.dt / 4.0] {
         let q = Params { numerics: quadturn::model::params::Numerics { dt }, ..p };

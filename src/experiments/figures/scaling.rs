@@ -289,13 +289,13 @@ fn draw_bands(path: &Path, study: &Study, summaries: &[MassSummary]) -> Res<()> 
     let n = summaries.len() as f64;
     figure(path, 640, &format!("Which strategy turns sharpest, by body mass ({})", study.rule.name), &caption, (1, 2), &mut |i, area| {
         let x_of = |s: &MassSummary, v: f64| if i == 0 { speed_at_froude(froude(v, &Body::default()), &s.body) } else { froude(v, &Body::default()) };
-        let (x_range, x_desc) = if i == 0 { ((0.3..200.0).log_scale(), "speed (cm/s)") } else { ((1e-4..1.0).log_scale(), "Froude number v^2 / (g H)") };
+        let (x_range, x_desc) = if i == 0 { ((0.3..1000.0).log_scale(), "speed (cm/s)") } else { ((1e-4..10.0).log_scale(), "Froude number v^2 / (g H)") };
         let mut chart = ChartBuilder::on(area)
             .caption(format!("{} {}", panel_letter(i), if i == 0 { "absolute speed" } else { "Froude number" }), ("sans-serif", 20))
             .margin(12)
             .x_label_area_size(44)
             .y_label_area_size(70)
-            .build_cartesian_2d(x_range, -0.5..n - 0.5)
+            .build_cartesian_2d(x_range, -0.5..n + 0.3)
             .map_err(e)?;
         chart
             .configure_mesh()
@@ -325,7 +325,7 @@ fn draw_bands(path: &Path, study: &Study, summaries: &[MassSummary]) -> Res<()> 
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.85))
             .label_font(("sans-serif", 14))
             .draw()
