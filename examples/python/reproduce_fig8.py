@@ -12,9 +12,10 @@ each speed). Steadiness is the model's verdict (the sweep's ``steady_curvature``
 Writes DIR/fig8.csv (strategy, axial_shift, speed_bin_centre, max_curvature: the columns of
 ``quadturn figures``' fig8.csv) and, when matplotlib is installed, DIR/fig8.png. The default
 grid, 20 x 20 cells per strategy and axial shift, is that of ``quadturn figures`` (whose Fig. 8
-uses half its --grid of 40). ``quadturn figures`` further keeps only the points that hold with
-every protocol phase doubled (its confirmed maxima, docs/MODEL.md): each of those is here, with
-the same value. It takes a few seconds on two cores (RAYON_NUM_THREADS caps the threads).
+uses half its --grid of 40), and its envelope of the same cells (fig6_cells.csv) value for value.
+``quadturn figures`` then keeps only the points that hold with every protocol phase doubled (its
+confirmed maxima, docs/MODEL.md), so its fig8.csv can have fewer. It takes a few seconds on two
+cores (RAYON_NUM_THREADS caps the threads).
 """
 
 import argparse

@@ -54,9 +54,10 @@ def test_the_stubs_describe_the_native_module():
 
 
 def test_reproduce_fig8_gives_the_clis_fig8(cli, tmp_path):
-    # `quadturn figures --grid 4` draws Fig. 8 from a 4 x 4 grid per strategy and axial shift,
-    # keeping the points that hold with every protocol phase doubled (confirmed maxima): every
-    # one of them is in the Python envelope, with the same value.
+    # `quadturn figures --grid 4` sweeps Fig. 6's cells (a 4 x 4 grid per strategy and axial
+    # shift, every cell in fig6_cells.csv); the example's envelope of them is the CLI's, value for
+    # value. (The CLI's fig8.csv further keeps only points that hold with every protocol phase
+    # doubled, its confirmed maxima.)
     cli("figures", "--out", tmp_path / "cli", "--grid", 4)
     out = subprocess.run(
         [sys.executable, str(REPO / "examples" / "python" / "reproduce_fig8.py"), "--grid", "4", "--out", str(tmp_path / "py")],
@@ -64,10 +65,16 @@ def test_reproduce_fig8_gives_the_clis_fig8(cli, tmp_path):
         text=True,
     )
     assert out.returncode == 0, out.stderr
-    read = lambda p: [(r["strategy"], r["axial_shift"], float(r["speed_bin_centre"]), float(r["max_curvature"])) for r in csv.DictReader(open(p))]
-    expected = read(tmp_path / "cli" / "fig8.csv")
-    got = read(tmp_path / "py" / "fig8.csv")
-    assert len(expected) > 10 and set(expected) <= set(got), sorted(set(expected) - set(got))
+    titles = {s["cli_name"]: s["title"] for s in quadturn.strategies()}
+    best = {}
+    for r in csv.DictReader(open(tmp_path / "cli" / "fig6_cells.csv")):
+        if r["steady"] != "true" or float(r["curvature"]) <= 0:
+            continue
+        key = (titles[r["strategy"]], (int(float(r["speed"]) // quadturn.FIGURE_SPEED_BIN) + 0.5) * quadturn.FIGURE_SPEED_BIN)
+        best[key] = max(best.get(key, 0.0), float(r["curvature"]))
+    expected = sorted((t, "best axial shift", v, k) for (t, v), k in best.items())
+    got = sorted((r["strategy"], r["axial_shift"], float(r["speed_bin_centre"]), float(r["max_curvature"])) for r in csv.DictReader(open(tmp_path / "py" / "fig8.csv")))
+    assert got == expected and len(expected) > 10
     try:
         import matplotlib  # noqa: F401
     except ImportError:
