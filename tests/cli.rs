@@ -89,4 +89,10 @@ fn help_lists_every_flag() {
     for flag in ["--propulsion", "--bending", "--lateral-force", "--lateral-shift", "--axial-shift", "--duration", "--json"] {
         assert!(out.contains(flag), "{flag}");
     }
+    // The readings' defaults are the model's (the extension limit's once read "touchdown" here
+    // after the default became hybrid).
+    let line = |flag: &str| out.lines().find(|l| l.trim_start().starts_with(flag)).unwrap_or_default().to_string();
+    assert!(line("--displacement-reference").ends_with("(default hybrid)"), "{}", line("--displacement-reference"));
+    assert!(line("--bending-frame").ends_with("(default segment)"));
+    assert!(line("--bending-com").ends_with("(default mass-centre)"));
 }

@@ -1,7 +1,7 @@
 //! The exported wasm API, under Node (`wasm-pack test --node`).
 #![cfg(target_arch = "wasm32")]
 
-use quadturn::wasm::{check_control, control_table, frame_layout, parse_control, presets, run_protocol, Simulation};
+use quadturn::wasm::{bodies, check_control, control_table, frame_layout, panel_column, panel_plan, parse_control, presets, run_protocol, Simulation};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -340,7 +340,7 @@ fn params_go_out_and_come_back_with_the_same_names() {
         e(r#"{"controls": {"lateral_force": 1}}"#),
         "unknown field 'lateral_force' in controls: valid fields are propulsion, bending, lateral-force, lateral-shift, axial-shift"
     );
-    assert_eq!(e(r#"{"body": {"mass": "heavy"}}"#), "invalid body.mass = 'heavy': valid range is a number in [5, 100] g");
+    assert_eq!(e(r#"{"body": {"mass": "heavy"}}"#), "invalid body.mass = 'heavy': valid range is a number in [5, 5000] g");
     assert_eq!(e(r#"{"body": 3}"#), "invalid body = 3: valid range is an object with length, height, halfWidth, maxDisplacement, mass, friction, gravity");
     assert_eq!(e(r#"{"controls": {"bending": 9}}"#), "invalid bending = 9: valid range is [-2, 2] rad");
     let m = e(r#"{"variant": {"bendingFrame": "sideways"}}"#);
@@ -376,4 +376,52 @@ fn parse_control_reads_text_as_typed_and_never_clamps() {
         );
     }
     assert!(message(parse_control("wings", "1").unwrap_err()).starts_with("unknown control 'wings'"));
+}
+
+#[wasm_bindgen_test]
+fn the_figure_screen_bodies_are_table_1_scaled_and_a_panel_runs_on_them() {
+    use quadturn::experiments::panels::{PROPULSION, SPEED_PER_DYN};
+    use quadturn::model::params::Params;
+    let list: js_sys::Array = bodies().unwrap().into();
+    let masses: Vec<f64> = list.iter().map(|b| get(&b, "mass").as_f64().unwrap()).collect();
+    assert_eq!(masses, vec![10.0, 25.0, 300.0, 1000.0, 4000.0]);
+    // The mouse of the list is Table 1's body exactly.
+    let mouse = list.iter().find(|b| get(b, "id").as_string().as_deref() == Some("mouse")).unwrap();
+    let body = get(&mouse, "body");
+    let t = Params::default().body;
+    assert_eq!(
+        (get(&body, "length").as_f64(), get(&body, "halfWidth").as_f64(), get(&body, "friction").as_f64()),
+        (Some(t.length), Some(t.half_width), Some(t.friction))
+    );
+
+    // Without a mass, Table 1's panel; with 4000 g, the same panel in the cat's units.
+    let request = |mass: Option<JsValue>, axial: f64| {
+        let mut pairs = vec![("kind", JsValue::from_str("lateral-force")), ("n", JsValue::from_f64(3.0)), ("axialShift", JsValue::from_f64(axial))];
+        if let Some(m) = mass {
+            pairs.push(("mass", m));
+        }
+        obj(&pairs)
+    };
+    let f64s = |v: JsValue| -> Vec<f64> { js_sys::Array::from(&v).iter().map(|x| x.as_f64().unwrap()).collect() };
+    let plan = panel_plan(request(None, 1.0)).unwrap();
+    assert_eq!(f64s(get(&plan, "propulsion")), vec![PROPULSION.0, (PROPULSION.0 + PROPULSION.1) / 2.0, PROPULSION.1]);
+    assert_eq!(get(&get(&plan, "maxima"), "lateral-force").as_f64(), Some(500.0));
+    assert_eq!(get(&plan, "speedPerDyn").as_f64(), Some(SPEED_PER_DYN));
+    let cat = panel_plan(request(Some(JsValue::from_f64(4000.0)), 3.0)).unwrap();
+    let weights = 4000.0 / 25.0;
+    let p = f64s(get(&cat, "propulsion"));
+    assert!((p[0] / PROPULSION.0 - weights).abs() < 1e-9 && (p[2] / PROPULSION.1 - weights).abs() < 1e-9, "{p:?}");
+    assert!((get(&get(&cat, "maxima"), "lateral-force").as_f64().unwrap() / 500.0 - weights).abs() < 1e-9);
+    assert_eq!(get(&get(&cat, "body"), "mass").as_f64(), Some(4000.0));
+    assert!(get(&cat, "speedPerDyn").as_f64().unwrap() < SPEED_PER_DYN);
+    // A column of the cat's panel computes (its step is the cat's).
+    let column: js_sys::Array = panel_column(request(Some(JsValue::from_f64(4000.0)), 3.0), 1).unwrap().into();
+    assert_eq!(column.length(), 3);
+    assert!(column.iter().all(|r| get(&r, "curvature").as_f64().is_none_or(|k| k.is_finite())));
+
+    // Bad masses and shifts: errors that name them.
+    let e = |r: Result<JsValue, JsError>| message(r.err().expect("an error"));
+    assert_eq!(e(panel_plan(request(Some(JsValue::from_f64(5.0)), 1.0))), "invalid mass = 5: valid range is [10, 4000] g");
+    assert!(e(panel_plan(request(Some(JsValue::from_str("cat")), 1.0))).starts_with("invalid mass = 'cat': valid range is a number in [10, 4000] g"));
+    assert!(e(panel_plan(request(Some(JsValue::from_f64(4000.0)), 9.0))).starts_with("invalid axial-shift = 9: valid range is [0, 7.1"));
 }

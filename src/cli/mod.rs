@@ -86,8 +86,11 @@ pub fn help() -> String {
     section(&mut s, "Numerics", Group::Numerics);
     let _ = writeln!(s);
     let _ = writeln!(s, "Model options (readings of ambiguous points; see docs/MODEL.md):");
+    // The defaults are Variant::default()'s, by its serde names (snake_case; the flags' are kebab).
+    let defaults = serde_json::to_value(crate::model::params::Variant::default()).unwrap_or_default();
     for (name, values, doc) in VARIANT_FLAGS {
-        let _ = writeln!(s, "  --{name:<24} {doc}: {} (default {})", values.join(" | "), values[0]);
+        let default = defaults[name.replace('-', "_")].as_str().unwrap_or_default().replace('_', "-");
+        let _ = writeln!(s, "  --{name:<24} {doc}: {} (default {default})", values.join(" | "));
     }
     s
 }

@@ -72,6 +72,17 @@ pub const RULES: [Rule; 7] = [
     Rule { name: "per-weight", description: "similar but with the mouse's friction per unit weight", trunk: THIRD, limb: THIRD, width: THIRD, friction: Friction::PerWeight },
 ];
 
+/// Bodies a class can compare on the page's figure screen, under `PAGE_RULE`: (id, name, mass g).
+pub const BODIES: [(&str, &str, f64); 5] = [
+    ("shrew", "Shrew-sized, 10 g", 10.0),
+    ("mouse", "Mouse, 25 g (Table 1)", 25.0),
+    ("rat", "Rat-sized, 300 g", 300.0),
+    ("guinea-pig", "Guinea-pig-sized, 1 kg", 1000.0),
+    ("cat", "Cat-sized, 4 kg", 4000.0),
+];
+/// The rule the page's bodies follow.
+pub const PAGE_RULE: &str = "allometric";
+
 /// The rule with this name.
 pub fn rule(name: &str) -> Result<&'static Rule, ParamError> {
     RULES.iter().find(|r| r.name == name).ok_or_else(|| {

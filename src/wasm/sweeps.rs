@@ -5,10 +5,11 @@
 
 use super::convert::{get_field, js_err, js_text, params_from_js, to_js};
 use crate::experiments::colour;
-use crate::experiments::panels::{panel, SPEED_PER_DYN};
+use crate::experiments::panels::{panel, speed_per_dyn};
+use crate::experiments::scaling;
 use crate::experiments::sweep::{csv_row, run_group, Cell, CellResult, Kind, SweepSpec, CSV_HEADER};
 use crate::experiments::sweep_file::{self, Identity};
-use crate::model::params::{ParamError, Params};
+use crate::model::params::{Body, ParamError, Params};
 use crate::model::protocol::{self, Protocol};
 use crate::model::strategy::Strategy;
 use serde::Serialize;
@@ -27,9 +28,10 @@ pub fn run_protocol(#[wasm_bindgen(unchecked_param_type = "ParamsInput")] params
     to_js(&protocol::run(&p, &protocol).map_err(js_err)?)
 }
 
-/// The panel a request names: `{kind, n, axialShift, s}` with `kind` as the CLI labels a sweep
-/// (`bending`, `bending+lateral-force`, `lateral-force-vs-lateral-shift`), n cells per side,
-/// the axial shift (cm) and, for a pair, s.
+/// The panel a request names: `{kind, n, axialShift, s, mass}` with `kind` as the CLI labels a
+/// sweep (`bending`, `bending+lateral-force`, `lateral-force-vs-lateral-shift`), n cells per
+/// side, the axial shift (cm), for a pair s, and optionally the body's mass (g): Table 1's body
+/// without it, else the body the page's rule (`scaling::PAGE_RULE`) gives that mass.
 fn panel_from_js(request: &JsValue) -> Result<SweepSpec, JsError> {
     if !request.is_object() {
         return Err(js_err(format!("invalid panel: expected an object {{kind, n, axialShift, s}}, got {}", js_text(request))));
@@ -49,7 +51,18 @@ fn panel_from_js(request: &JsValue) -> Result<SweepSpec, JsError> {
     }
     let axial = number("axialShift", "[0, 2] cm")?.ok_or_else(|| js_err("missing axialShift (cm)"))?;
     let s = number("s", "[0, 1]")?;
-    panel(kind, n as usize, axial, s, Params::default()).map_err(js_err)
+    let (lo, hi) = scaling::MASS_RANGE;
+    let base = match number("mass", &format!("[{lo}, {hi}] g"))? {
+        None => Params::default(),
+        // The body and its step; the controls stay Table 1's defaults, as in `quadturn sweep`
+        // given the body's flags (every cell sets propulsion, its strategies and the shift; the
+        // others are 0 in any unit), so that the file's identity is the CLI's.
+        Some(mass) => {
+            let scaled = scaling::rule(scaling::PAGE_RULE).and_then(|r| r.params(mass, &Params::default())).map_err(js_err)?;
+            Params { controls: Params::default().controls, ..scaled }
+        }
+    };
+    panel(kind, n as usize, axial, s, base).map_err(js_err)
 }
 
 /// A panel's plan for the page: its grid (propulsion, intensity or t), the magnitudes of every
@@ -64,6 +77,12 @@ pub fn panel_plan(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request
         intensity: Vec<f64>,
         s: Option<f64>,
         axial_shift: f64,
+        /// The body the panel runs on, and its integration step (s): Table 1's scaled by the
+        /// body's time scale (`scaling::Rule::params`).
+        body: Body,
+        dt: f64,
+        /// Each strategy's maximum on this body (the paper's for Table 1's).
+        maxima: std::collections::BTreeMap<&'static str, f64>,
         speed_per_dyn: f64,
         /// Per column (propulsion), per row (intensity): the turning controls of the cell.
         columns: Vec<Vec<std::collections::BTreeMap<&'static str, f64>>>,
@@ -83,7 +102,10 @@ pub fn panel_plan(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request
         intensity: spec.intensity.clone(),
         s: spec.s.first().copied(),
         axial_shift: spec.axial_shift[0],
-        speed_per_dyn: SPEED_PER_DYN,
+        body: spec.base.body,
+        dt: spec.base.numerics.dt,
+        maxima: Strategy::ALL.iter().map(|s| (s.name(), s.max_for(&spec.base.body))).collect(),
+        speed_per_dyn: speed_per_dyn(&spec.base.body),
         columns,
         identity: Identity::new(&spec, None, cells.len()),
         csv_header: CSV_HEADER,

@@ -4,8 +4,9 @@
 use super::convert::{control_spec, decimal, js_err, to_js};
 use super::frame::{offsets, TRACE_POINTS};
 use crate::experiments::presets::PRESETS;
+use crate::experiments::scaling;
 use crate::model::dynamics::MAX_PUSH;
-use crate::model::params::{Controls, Group, ParamError, Params, TABLE};
+use crate::model::params::{Body, Controls, Group, ParamError, Params, TABLE};
 use crate::model::strategy::Strategy;
 use crate::steering::configuration::CONFIGURATIONS;
 use crate::steering::course::DEFAULT_RADIUS;
@@ -105,6 +106,26 @@ pub fn strategies() -> Result<JsValue, JsError> {
     }
     let rows: Vec<Row> = Strategy::ALL.iter().map(|s| Row { name: s.name(), title: s.title(), unit: s.unit(), max: s.max() }).collect();
     to_js(&rows)
+}
+
+/// Bodies the figure screen compares, built from Table 1's mouse by the `allometric` rule
+/// (`experiments::scaling`, docs/SCALING.md): id, name, mass (g), the rule, and the whole body.
+#[wasm_bindgen(unchecked_return_type = "BodyPreset[]")]
+pub fn bodies() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Row {
+        id: &'static str,
+        name: &'static str,
+        mass: f64,
+        rule: &'static str,
+        body: Body,
+    }
+    let rule = scaling::rule(scaling::PAGE_RULE).map_err(js_err)?;
+    let rows = scaling::BODIES
+        .iter()
+        .map(|&(id, name, mass)| Ok(Row { id, name, mass, rule: rule.name, body: rule.body(mass)? }))
+        .collect::<Result<Vec<_>, ParamError>>();
+    to_js(&rows.map_err(js_err)?)
 }
 
 /// Courses the pilot can follow (`Simulation.setGoal`).

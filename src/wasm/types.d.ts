@@ -83,7 +83,7 @@ export interface Body {
 
 /** Readings of the paper's ambiguous points (docs/MODEL.md). */
 export interface Variant {
-  displacementReference: 'touchdown' | 'nominal_target';
+  displacementReference: 'touchdown' | 'nominal_target' | 'hybrid';
   bendingFrame: 'segment' | 'body';
   bendingCom: 'mass_centre' | 'apex';
 }
@@ -256,6 +256,16 @@ export interface StrategyRow {
   title: string;
   unit: string;
   max: number;
+}
+
+/** A body the figure screen compares: Table 1's mouse scaled to `mass` by `rule`. */
+export interface BodyPreset {
+  id: string;
+  name: string;
+  /** Mass (g). */
+  mass: number;
+  rule: string;
+  body: Body;
 }
 
 export type CourseId = 'point' | 'corner' | 'circle' | 'eight';
@@ -477,6 +487,8 @@ export interface PanelRequest {
   n: number;
   axialShift: number;
   s?: number;
+  /** The body's mass (g), 10 to 4000: the body `bodies()` builds for it; Table 1's without. */
+  mass?: number;
 }
 
 /** Which sweep, and which part of it, a file holds (its identity line). */
@@ -499,6 +511,12 @@ export interface PanelPlan {
   intensity: number[];
   s: number | null;
   axialShift: number;
+  /** The body the panel runs on. */
+  body: Body;
+  /** Its integration step (s): Table 1's, scaled by the body's time scale sqrt(H / g). */
+  dt: number;
+  /** Each strategy's maximum on this body (the paper's for Table 1's). */
+  maxima: Record<StrategyName, number>;
   /** Straight-walking speed per dyn of propulsion (cm/s per dyn), for axis labels. */
   speedPerDyn: number;
   /** Per column, per row: the cell's turning controls (non-zero ones; positive turns left). */

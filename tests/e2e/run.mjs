@@ -439,6 +439,64 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
   });
 });
 
+test('9b. figures view: the body control runs the panel on a cat-sized body in its own units, and its cells are read, not loaded', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?paused=1#figures', async ({ page, errors }) => {
+    const options = await page.$$eval('#fig-body option', (os) => os.map((o) => o.value));
+    assert.deepEqual(options, ['shrew', 'mouse', 'rat', 'guinea-pig', 'cat']);
+    assert.equal(await page.inputValue('#fig-body'), 'mouse', "Table 1's mouse by default");
+    assert.equal(await page.isVisible('#fig-body-hint'), false);
+    await page.selectOption('#fig-body', 'cat');
+    // The axial shift keeps its share of the limb's reach D, the maxima are the cat's.
+    const axial = Number(await page.inputValue('#fig-axial-shift'));
+    assert.ok(axial > 3 && axial < 4, `axial shift ${axial} cm for the cat`);
+    assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 80000 dyn/);
+    assert.match(await text(page, 'fig-body-hint'), /^Table 1's mouse scaled to 4000 g \(allometric rule\): L [\d.]+, H [\d.]+, h [\d.]+ cm\.$/);
+    const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift: axial });
+    console.log(`figures: 10x10 cat panel: ${run.status}`);
+    const caption = await text(page, 'fig-caption');
+    assert.match(caption, /^Lateral force, 0 to 80000 dyn on a body of 4000 g .*propulsion 5440–216000 dyn .*of 100 cells stable\.$/);
+    const stable = Number(caption.match(/(\d+) of 100 cells stable/)[1]);
+    assert.ok(stable > 10, `${stable} stable cells on the cat`);
+    // A click reads the cell but leaves the live model (the mouse) alone.
+    let loads = 0;
+    await page.exposeFunction('__countLoad', () => { loads++; });
+    await page.evaluate(() => document.addEventListener('quadturn-load', () => window.__countLoad()));
+    const box = await plotBox(page);
+    await page.mouse.click(box.x + box.w * 0.75, box.y + box.h * 0.5);
+    assert.match(await text(page, 'fig-hover'), /propulsion \d+ dyn/);
+    assert.match(await text(page, 'fig-loaded'), /^Not loaded: the live model walks the mouse of Table 1, not the 4000 g body\.$/);
+    assert.equal(loads, 0, 'no quadturn-load for another body');
+    assert.equal(await page.isVisible('#fig-watch'), false);
+    // The CSV is the cat's sweep: its identity line, the header, 100 rows at the cat's propulsion.
+    const csv = (await downloadOf(page, '#fig-csv')).bytes.toString();
+    const lines = csv.trim().split('\n');
+    assert.equal(lines.length, 102);
+    // ... byte for byte what `quadturn sweep` writes for the same grid on the same body.
+    const plan = await page.evaluate(async (shift) => {
+      const m = await import(new URL('pkg/quadturn.js', location.href).href);
+      return m.panelPlan({ kind: 'lateral-force', n: 10, axialShift: shift, mass: 4000 });
+    }, axial);
+    const b = plan.body;
+    const native = cliSweep([
+      '--strategy', 'lateral-force', '--propulsion', `${plan.propulsion[0]}:${plan.propulsion[9]}:10`, '--intensity', `0:${plan.maxima['lateral-force']}:10`,
+      '--axial-shift', String(axial), '--length', String(b.length), '--height', String(b.height), '--half-width', String(b.halfWidth),
+      '--max-displacement', String(b.maxDisplacement), '--mass', String(b.mass), '--friction', String(b.friction), '--dt', String(plan.dt),
+    ]);
+    assert.equal(csv, native, "the cat's CSV is the CLI's sweep of the cat");
+    // Back to the mouse: Table 1's shift again, and the mouse's maxima.
+    await page.selectOption('#fig-body', 'mouse');
+    assert.equal(Number(await page.inputValue('#fig-axial-shift')), 1);
+    assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 500 dyn/);
+    // A shift beyond the cat's range is refused, naming the parameter and the cat's range.
+    await page.selectOption('#fig-body', 'cat');
+    await page.fill('#fig-axial-shift', '9');
+    await page.click('#fig-run');
+    await waitFor(async () => /^error: invalid axial-shift = 9: valid range is \[0, 7\.1/.test(await text(page, 'fig-status')), 5000, { label: 'the axial-shift error for the cat' });
+    assert.equal(await page.getAttribute('#fig-axial-shift', 'aria-invalid'), 'true');
+    assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
+  });
+});
+
 test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120_000 }, async () => {
   await withPage('?paused=1#figures', async ({ page, errors }) => {
     const run = await runFigure(page, { kind: 'lateral-force', resolution: 40, axialShift: 1, timeout: 60_000 });
@@ -969,9 +1027,10 @@ test('11b. figures view: lateral force against lateral shift, 10 x 10, signed cu
     const { rows } = sweepCsv(csv.bytes.toString('utf8'));
     assert.equal(rows.length, 100);
     assert.ok(rows.every((r) => Number(r.lateral_force) >= 0 && Number(r.lateral_shift) <= 0 && r.lateral_shift !== '-0'), 'force >= 0, shift <= 0, no -0');
-    const turns = rows.map((r, i) => ({ col: Math.floor(i / 10), row: i % 10, force: Number(r.lateral_force), k: r.stable === 'true' ? Number(r.curvature) : NaN }));
-    // The sharpest turn each way with some lateral force (so the turn direction is left and
-    // the shift is against it).
+    // Steady turns only: a stable cell that is no steady turn carries a dot at its centre.
+    const turns = rows.map((r, i) => ({ col: Math.floor(i / 10), row: i % 10, force: Number(r.lateral_force), k: r.steady === 'true' ? Number(r.curvature) : NaN }));
+    // The sharpest steady turn each way with some lateral force (so the turn direction is left
+    // and the shift is against it).
     const sharpest = (sign) => turns.filter((c) => c.force > 0 && sign * c.k > 0.005).sort((a, b) => sign * (b.k - a.k))[0];
     const left = sharpest(1);
     const right = sharpest(-1);

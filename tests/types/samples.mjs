@@ -53,7 +53,7 @@ export function collect(Q, views, memory) {
   // What init() runs (it routes Rust panics to the console): calling it again changes nothing.
   fn('start');
   // The tables.
-  for (const name of ['parameterTable', 'controlTable', 'presets', 'frameLayout', 'strategies', 'courses', 'policies', 'configurations', 'exampleSchedules', 'pushLimit']) fn(name);
+  for (const name of ['parameterTable', 'controlTable', 'presets', 'frameLayout', 'strategies', 'courses', 'policies', 'configurations', 'exampleSchedules', 'pushLimit', 'bodies']) fn(name);
   fn('checkControl', 'bending', 0.3);
   fn('parseControl', 'lateral-force', ' 120 ');
   fn('heatmapColour', 'sequential', 0.5);
@@ -67,6 +67,7 @@ export function collect(Q, views, memory) {
   const pair = { kind: 'bending+lateral-force', n: 2, axialShift: 1, s: 0.5 };
   fn('panelPlan', single);
   fn('panelPlan', pair);
+  fn('panelPlan', { ...single, mass: 4000, axialShift: 3 });
   const column = fn('panelColumn', single, 0);
   fn('panelCsv', single, column.map((c) => c.row));
 

@@ -2,10 +2,11 @@
 // against each other with a signed curvature) computed in Web Workers, drawn as a curvature
 // heatmap that fills in column by column. Pointing at a cell (or moving to it with the arrow
 // keys) reads it out; a click or Enter loads it into the live model with its signs; the
-// computed cells export as CSV and the panel as PNG.
+// computed cells export as CSV and the panel as PNG. The same panels run on other bodies than
+// Table 1's mouse (bodies(): the mouse scaled by mass, docs/SCALING.md), in their own units.
 
-import init, { strategies as strategyTable, checkControl } from '../../pkg/quadturn.js';
-import { makeGrid, parseKind, cellControls, cellText, describe, toCsv, fmt } from './sweep-grid.js';
+import init, { strategies as strategyTable, bodies as bodyTable, panelPlan } from '../../pkg/quadturn.js';
+import { makeGrid, parseKind, cellControls, cellText, controlsText, describe, toCsv, fmt, short, digitsFor } from './sweep-grid.js';
 import { SweepPool, POOL_SIZE } from './sweep-pool.js';
 import { Heatmap, curvatureRange, render } from './heatmap.js';
 
@@ -13,8 +14,9 @@ const $ = (id) => document.getElementById(id);
 const NO_CELL = 'No cell selected.';
 
 // The page's model instance (shared with main.js: init() returns the one instance) for the
-// strategies' maxima and the parameter checks; the sweeps run in the workers' own instances.
-const ready = init().then(() => strategyTable());
+// strategies, the bodies and the panels' plans; the sweeps run in the workers' own instances.
+const ready = init().then(() => ({ table: strategyTable(), bodies: bodyTable() }));
+const MOUSE = 'mouse';
 
 const heatmap = new Heatmap($('fig-heatmap'));
 const state = {
@@ -91,34 +93,36 @@ const seconds = () => (performance.now() - state.t0) / 1000;
 
 const fieldError = (field, message) => Object.assign(new Error(message), { field });
 
-/** The form's values, checked (the model checks the axial shift); throws naming the field. */
-function readForm() {
+/** The form's values, checked (the model checks the axial shift for the body when it plans the
+ * panel); throws naming the field. */
+function readForm(bodies) {
   const kind = $('fig-kind').value;
   const n = Number($('fig-resolution').value);
+  const body = bodies.find((b) => b.id === $('fig-body').value);
   const axialText = $('fig-axial-shift').value.trim();
   const axialShift = axialText === '' ? NaN : Number(axialText);
-  if (!Number.isFinite(axialShift)) throw fieldError('fig-axial-shift', 'axial shift: enter a number of cm (0 to 2)');
-  try {
-    checkControl('axial-shift', axialShift);
-  } catch (e) {
-    throw fieldError('fig-axial-shift', e.message ?? String(e));
-  }
+  if (!Number.isFinite(axialShift)) throw fieldError('fig-axial-shift', `axial shift: enter a number of cm (0 to ${$('fig-axial-shift').max})`);
   let s = null;
   if (parseKind(kind)?.pair) {
     const sText = $('fig-s').value.trim();
     s = sText === '' ? NaN : Number(sText);
     if (!(s >= 0 && s <= 1)) throw fieldError('fig-s', 's: enter a number from 0 to 1');
   }
-  return { kind, n, axialShift, s };
+  // Table 1's mouse is the panels' default body: its requests (and CSV) are the CLI's own.
+  return { kind, n, axialShift, s, ...(body && body.id !== MOUSE ? { mass: body.mass, body } : {}) };
 }
 
 async function compute() {
-  let spec;
-  let table;
+  let grid;
   for (const id of ['fig-axial-shift', 'fig-s']) $(id).removeAttribute('aria-invalid');
   try {
-    table = await ready;
-    spec = readForm();
+    const { table, bodies } = await ready;
+    try {
+      grid = makeGrid(readForm(bodies), table);
+    } catch (e) {
+      // The model's own check of the axial shift for this body names the parameter.
+      throw e.field || !String(e.message ?? e).includes('axial-shift') ? e : fieldError('fig-axial-shift', e.message ?? String(e));
+    }
   } catch (e) {
     status(`error: ${e.message ?? e}`);
     if (e.field) {
@@ -129,7 +133,6 @@ async function compute() {
   }
   stop();
   const run = ++state.run;
-  const grid = makeGrid(spec, table);
   Object.assign(state, { grid, results: new Array(grid.n), done: 0, t0: performance.now(), running: true, hover: null });
   if (state.cursor && (state.cursor.col >= grid.n || state.cursor.row >= grid.n)) state.cursor = null;
   state.pool ??= new SweepPool(Math.min(POOL_SIZE, grid.n));
@@ -199,9 +202,15 @@ function cancel() {
 /** Load a cell's parameters into the live model (main.js listens). */
 function load(cell) {
   if (!state.grid || !cell) return;
+  if (state.grid.body) {
+    // The live model walks Table 1's mouse only: another body's cell is read, not loaded.
+    $('fig-loaded').textContent = `Not loaded: the live model walks the mouse of Table 1, not the ${state.grid.body.mass} g body.`;
+    $('fig-watch').hidden = true;
+    return;
+  }
   const detail = cellControls(state.grid, cell.col, cell.row);
   document.dispatchEvent(new CustomEvent('quadturn-load', { detail }));
-  $('fig-loaded').textContent = `Loaded into the model: ${cellText(state.grid, cell.col, cell.row, state.results[cell.col]?.[cell.row])}`;
+  $('fig-loaded').textContent = `Loaded into the model: ${controlsText(state.grid, cell.col, cell.row)}.`;
   $('fig-watch').hidden = false;
 }
 
@@ -276,6 +285,41 @@ function kindChanged() {
 }
 $('fig-kind').addEventListener('change', kindChanged);
 kindChanged();
+
+// The body: the axial shift keeps its share of the limb's reach D, the strategies' ranges and
+// the hints follow the body's maxima.
+let shownBody = null;
+function bodyChanged(bodies, table) {
+  const body = bodies.find((b) => b.id === $('fig-body').value) ?? bodies.find((b) => b.id === MOUSE);
+  const mouse = bodies.find((b) => b.id === MOUSE);
+  const reach = body.body.maxDisplacement / mouse.body.maxDisplacement;
+  const input = $('fig-axial-shift');
+  const old = Number(input.value);
+  if (shownBody && Number.isFinite(old)) {
+    input.value = short(old * body.body.maxDisplacement / shownBody.body.maxDisplacement);
+  }
+  shownBody = body;
+  input.max = short(2 * reach);
+  input.step = short(0.05 * reach, 3);
+  const { maxima } = panelPlan({ kind: 'bending', n: 2, axialShift: 0, ...(body.id !== MOUSE ? { mass: body.mass } : {}) });
+  for (const option of $('fig-kind').querySelectorAll('optgroup:first-child option')) {
+    const st = table.find((t) => t.name === option.value);
+    option.textContent = `${st.title} (0 to ${short(maxima[st.name], digitsFor(st.unit))} ${st.unit})`;
+  }
+  const mouseBody = body.id === MOUSE;
+  $('fig-axial-hint').textContent = mouseBody
+    ? "The paper's: 0 (Fig. 5); 1 cm for bending and lateral force, 0.4 cm for lateral shift (Fig. 7)."
+    : `The paper's, scaled to this body's reach: 0 (Fig. 5); ${short(reach)} cm for bending and lateral force, ${short(0.4 * reach)} cm for lateral shift (Fig. 7).`;
+  $('fig-body-hint').hidden = mouseBody;
+  const b = body.body;
+  $('fig-body-hint').textContent = mouseBody ? '' : `Table 1's mouse scaled to ${body.mass} g (${body.rule} rule): L ${short(b.length, 1)}, H ${short(b.height, 1)}, h ${short(b.halfWidth, 1)} cm.`;
+}
+ready.then(({ bodies, table }) => {
+  const select = $('fig-body');
+  select.replaceChildren(...bodies.map((b) => new Option(b.name, b.id, b.id === MOUSE, b.id === MOUSE)));
+  select.addEventListener('change', () => bodyChanged(bodies, table));
+  bodyChanged(bodies, table);
+}, () => {});
 $('fig-form').addEventListener('submit', (e) => {
   e.preventDefault();
   compute();
@@ -295,9 +339,11 @@ canvas.addEventListener('pointermove', (e) => {
   showCell(cell ?? state.cursor);
   draw();
 });
+// Off the map the readout keeps the chosen cell (clicked or the keyboard's): a readout that
+// emptied would move the buttons under it between a press and its release.
 canvas.addEventListener('pointerleave', () => {
   state.hover = null;
-  showCell(document.activeElement === canvas ? state.cursor : null);
+  showCell(state.cursor);
   draw();
 });
 canvas.addEventListener('click', (e) => {
@@ -332,7 +378,7 @@ canvas.addEventListener('focus', () => {
   draw();
 });
 canvas.addEventListener('blur', () => {
-  if (!state.hover) showCell(null);
+  if (!state.hover) showCell(state.cursor);
   draw();
 });
 

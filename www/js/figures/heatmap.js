@@ -158,7 +158,8 @@ export function render(ctx, w, h, dpr, view) {
   ctx.strokeStyle = P.text;
   ctx.strokeRect(snap(left) - 0.5, snap(top) - 0.5, snap(pw) + 1, snap(ph) + 1);
 
-  // x: speed ticks (cm/s) placed by propulsion, as speed ≈ 0.0297 × propulsion.
+  // x: speed ticks (cm/s) placed by propulsion, as speed ≈ speedPerDyn × propulsion (0.0297 for
+  // Table 1's mouse).
   const p0 = grid.propulsion[0];
   const dp = (grid.propulsion[n - 1] - p0) / (n - 1);
   const xOf = (p) => left + ((p - p0) / dp + 0.5) * cw;
@@ -173,7 +174,7 @@ export function render(ctx, w, h, dpr, view) {
     ctx.fillRect(x - 0.5, top + ph, 1, 6);
     ctx.fillText(tickText(v, xTicks.step), x, top + ph + 8 + f * 0.6);
   }
-  ctx.fillText('speed (cm/s), ≈ 0.0297 × propulsion (dyn)', left + pw / 2, top + ph + 12 + f * 2.1);
+  ctx.fillText(`speed (cm/s), ≈ ${Number(grid.speedPerDyn.toPrecision(3))} × propulsion (dyn)`, left + pw / 2, top + ph + 12 + f * 2.1);
 
   // y: intensity in the strategy's unit, or t.
   const dy = yMax / (n - 1);

@@ -43,17 +43,19 @@ export function parseKind(kind) {
 }
 
 /**
- * The grid for a kind (see parseKind), a resolution n (n × n cells), an axial shift (cm) and,
- * for pairs, s, as the model plans it. `table` is the model's strategies().
+ * The grid for a kind (see parseKind), a resolution n (n × n cells), an axial shift (cm), for
+ * pairs s, and for another body than Table 1's its `mass` and `body` (a bodies() row), as the
+ * model plans it. `table` is the model's strategies(); each strategy's `max` is the body's.
  */
-export function makeGrid({ kind, n, axialShift, s }, table) {
+export function makeGrid({ kind, n, axialShift, s, mass, body }, table) {
   const parsed = parseKind(kind);
   const strategies = parsed?.names.map((name) => table.find((t) => t.name === name));
   if (!parsed || strategies.some((x) => !x)) throw new Error(`unknown strategy or pair "${kind}"`);
-  const request = { kind, n, axialShift, ...(parsed.pair ? { s } : {}) };
+  const request = { kind, n, axialShift, ...(parsed.pair ? { s } : {}), ...(mass !== undefined ? { mass } : {}) };
   const plan = panelPlan(request);
   return {
-    ...parsed, kind, strategies, n, axialShift, s: plan.s ?? null, request,
+    ...parsed, kind, n, axialShift, s: plan.s ?? null, request, body: body ?? null,
+    strategies: strategies.map((st) => ({ ...st, max: Number(plan.maxima[st.name].toPrecision(6)) })),
     propulsion: plan.propulsion, intensity: plan.intensity, speedPerDyn: plan.speedPerDyn, cells: plan.columns,
   };
 }
@@ -112,7 +114,8 @@ export function describe(grid, results) {
   const count = computed === total
     ? `${stable} of ${total} cells stable`
     : `${computed} of ${total} cells computed, ${stable} stable`;
-  return `${what}; axial shift ${short(grid.axialShift)} cm; ${grid.n} × ${grid.n} grid, propulsion ${p0}–${p1} dyn (≈ ${speeds}); ${count}.`;
+  const on = grid.body ? ` on a body of ${grid.body.mass} g (Table 1's mouse scaled by the ${grid.body.rule} rule)` : '';
+  return `${what}${on}; axial shift ${short(grid.axialShift)} cm; ${grid.n} × ${grid.n} grid, propulsion ${short(p0, 0)}–${short(p1, 0)} dyn (≈ ${speeds}); ${count}.`;
 }
 
 /** Why a stable cell is no steady turn (docs/MODEL.md point 13), in words. */
@@ -122,16 +125,27 @@ function whyNotSteady(r) {
   return 'its curvature wanders stride to stride';
 }
 
-/** The readout for one cell: its parameters and what the model did there. */
-export function cellText(grid, col, row, result) {
+/** A cell's controls in words: [propulsion, the strategies' magnitudes]. */
+function controlParts(grid, col, row) {
   const c = cellControls(grid, col, row);
-  const parts = [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`];
-  if (result?.stable && Number.isFinite(result.speed)) parts.push(`speed ${fmt(result.speed, 2, 'cm/s')} (measured)`);
-  else parts.push(`speed ≈ ${fmt(c.propulsion * grid.speedPerDyn, 1, 'cm/s')} (${grid.speedPerDyn} × propulsion)`);
   // Opposed, each magnitude says its side too: the sign is the point of the configuration.
   const towards = (v) => (grid.opposed && side(v) ? ` ${side(v)}` : '');
   const magnitudes = grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}${towards(c[st.name])}`);
-  parts.push(grid.pair ? `t ${fmt(grid.intensity[row], 3)} (${magnitudes.join(', ')})` : magnitudes[0]);
+  return [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`, grid.pair ? `t ${fmt(grid.intensity[row], 3)} (${magnitudes.join(', ')})` : magnitudes[0]];
+}
+
+/** What a loaded cell sets: "propulsion 1058 dyn · lateral force 222 dyn". */
+export function controlsText(grid, col, row) {
+  return controlParts(grid, col, row).join(' · ');
+}
+
+/** The readout for one cell: its parameters and what the model did there. */
+export function cellText(grid, col, row, result) {
+  const [propulsion, magnitudes] = controlParts(grid, col, row);
+  const parts = [propulsion];
+  if (result?.stable && Number.isFinite(result.speed)) parts.push(`speed ${fmt(result.speed, 2, 'cm/s')} (measured)`);
+  else parts.push(`speed ≈ ${fmt(grid.propulsion[col] * grid.speedPerDyn, 1, 'cm/s')} (${Number(grid.speedPerDyn.toPrecision(3))} × propulsion)`);
+  parts.push(magnitudes);
   if (!result) {
     parts.push('curvature not computed yet');
   } else if (result.stable) {
