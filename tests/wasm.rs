@@ -420,7 +420,7 @@ fn the_figure_screen_bodies_are_table_1_scaled_and_a_panel_runs_on_them() {
     assert!(column.iter().all(|r| get(&r, "curvature").as_f64().is_none_or(|k| k.is_finite())));
 
     // Bad masses and shifts: errors that name them.
-    let e = |r: Result<JsValue, JsError>| message(r.err().expect("an error"));
+    let e = |r: Result<JsValue, JsError>| message(r.expect_err("an error"));
     assert_eq!(e(panel_plan(request(Some(JsValue::from_f64(5.0)), 1.0))), "invalid mass = 5: valid range is [10, 4000] g");
     assert!(e(panel_plan(request(Some(JsValue::from_str("cat")), 1.0))).starts_with("invalid mass = 'cat': valid range is a number in [10, 4000] g"));
     assert!(e(panel_plan(request(Some(JsValue::from_f64(4000.0)), 9.0))).starts_with("invalid axial-shift = 9: valid range is [0, 7.1"));
