@@ -64,3 +64,21 @@ fn every_preset_walks_from_the_pages_shorter_start_into_the_same_turn() {
         assert!((k - want).abs() <= 0.05 * want.abs() + 1e-6, "{}: {k} on the page, {want} by the protocol", p.id);
     }
 }
+
+/// The page shows a preset on its sliders and gives the model what they show (a range input
+/// snaps to min + k step; the turning sliders, www/js/controls/sliders.js, run from 0 toward the
+/// turn): a value off a slider's step would run something else on the page (15 dyn of lateral
+/// force ran as 20 and fell at 19 s).
+#[test]
+fn every_preset_sits_on_its_sliders_steps() {
+    use quadturn::model::params::{Group, ParamId, TABLE};
+    for p in &PRESETS {
+        let params = quadturn::Params { controls: p.controls, ..quadturn::Params::default() };
+        for s in TABLE.iter().filter(|s| s.group == Group::Controls) {
+            let turning = matches!(s.id, ParamId::Bending | ParamId::LateralForce | ParamId::LateralShift);
+            let (value, min) = if turning { (params.get(s.id).abs(), 0.0) } else { (params.get(s.id), s.min) };
+            let steps = (value - min) / s.step;
+            assert!((steps - steps.round()).abs() < 1e-6, "{}: {} = {} is not on its slider's {} {} steps", p.id, s.name, params.get(s.id), s.step, s.unit);
+        }
+    }
+}

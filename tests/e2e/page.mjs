@@ -529,13 +529,18 @@ const REGIMES = {
   'bending-lateral-force': { speed: [0, 5], curvature: (k) => k > 0.05, says: 'a sharp left turn (> 0.05 /cm)' },
 };
 
+/** Run what the page has far past its start-up; its speed and curvature as the page shows them. */
+async function walkOn(page, what) {
+  await fastForward(page, 24, { chunk: 6 });
+  assert.equal(await page.isVisible('#failure'), false, `${what} fell: ${await text(page, 'failure-text')}`);
+  assert.equal(await text(page, 'out-stage'), 'steering', `${what}: past the start-up`);
+  return { speed: await readNumber(page, 'out-speed'), curvature: await readNumber(page, 'out-curvature') };
+}
+
 /** Run a preset far past its start-up; its speed and curvature as the page shows them. */
 async function presetRun(page, id) {
   await page.selectOption('#preset', id);
-  await fastForward(page, 24, { chunk: 6 });
-  assert.equal(await page.isVisible('#failure'), false, `${id} fell: ${await text(page, 'failure-text')}`);
-  assert.equal(await text(page, 'out-stage'), 'steering', `${id}: past the start-up`);
-  const got = { speed: await readNumber(page, 'out-speed'), curvature: await readNumber(page, 'out-curvature') };
+  const got = await walkOn(page, id);
   const r = REGIMES[id];
   assert.ok(got.speed >= r.speed[0] && got.speed <= r.speed[1], `${id}: speed ${got.speed} cm/s, the regime is ${r.speed[0]}-${r.speed[1]} cm/s`);
   assert.ok(r.curvature(got.curvature), `${id}: curvature ${got.curvature} /cm, the regime is ${r.says}`);
@@ -554,11 +559,20 @@ test('P11. each preset is in the regime it names: speed band and turn, measured 
 
 // The combined preset must survive the page's start-up (three strides straight, three of ramp),
 // not only the longer protocol (tests/presets.rs checks both natively and under Node).
-test('P11b. the bending plus lateral force preset turns sharper than bending alone', { timeout: TEST_TIMEOUT }, async () => {
+// Its description's claim: sharper than the same bend alone (its controls without the lateral
+// force, from a link).
+test('P11b. the bending plus lateral force preset turns sharper than the same bend alone', { timeout: TEST_TIMEOUT }, async () => {
+  let both;
+  let bend;
   await withPage('?speed=4', async ({ page }) => {
-    const alone = await presetRun(page, 'bending-slow');
-    const both = await presetRun(page, 'bending-lateral-force');
-    assert.ok(both.curvature > alone.curvature, `${both.curvature} against ${alone.curvature} /cm`);
+    both = await presetRun(page, 'bending-lateral-force');
+    // What its sliders show (toward the left: the preset turns left).
+    bend = Object.fromEntries(await Promise.all(['propulsion', 'bending', 'axial-shift'].map(async (n) => [n, await page.$eval(`#ctl-${n}`, (i) => i.value)])));
+  }, { clock: true });
+  const link = `?speed=4&${Object.entries(bend).map(([n, v]) => `${n}=${v}`).join('&')}`;
+  await withPage(link, async ({ page }) => {
+    const alone = await walkOn(page, `the same bend alone (${link})`);
+    assert.ok(both.curvature > 1.1 * alone.curvature, `${both.curvature} against ${alone.curvature} /cm`);
   }, { clock: true });
 });
 
