@@ -4,14 +4,16 @@
 //!
 //! For each mass the sweeps are the paper's at the body's scale: propulsion over the mouse's
 //! 34-1350 dyn in body weights; each strategy's intensity from 0 to its maximum for the body
-//! (`Strategy::max_for`); the axial shifts the paper pairs with the strategies, 0.4 and 1 cm,
-//! in units of D (0.08 D and 0.2 D); the pair at s = 0.3, 0.5 and 0.7 with 0.2 D. A cell counts
-//! where it is a steady turn (`metrics::steady_curvature`). Speeds compare across sizes by
+//! (`Strategy::max_for`); Fig. 6's axial shifts, 0-1.5 cm, in units of D (0-0.3 D); the pair
+//! at s = 0.3, 0.5 and 0.7 with 0.2 D (the mouse's 1 cm). A cell counts where it is a steady
+//! turn (`metrics::steady_curvature`) that holds with every protocol phase doubled, as on
+//! Figs. 6, 8 and 9 (`confirm::envelope`). Speeds compare across sizes by
 //! their Froude number v^2 / (g H), shown as the mouse's speed at the same Froude number (the
 //! "mouse-equivalent speed"); curvatures by curvature x L.
 
 use super::chart::*;
-use super::{Curve, Res, BIN};
+use super::{Curve, Res, AXIAL_SHIFTS, BIN};
+use crate::experiments::confirm;
 use crate::experiments::scaling::{froude, speed_at_froude, Rule};
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, SweepSpec};
 use crate::experiments::sweep_file;
@@ -24,9 +26,10 @@ use std::time::Instant;
 
 /// The masses of the study by default (g).
 pub const MASSES: [f64; 6] = [10.0, 25.0, 100.0, 300.0, 1000.0, 4000.0];
-/// The mouse's heatmap propulsions (dyn) and axial shifts (cm), scaled to each body.
+/// The mouse's heatmap propulsions (dyn) and the pair's axial shift (cm), scaled to each body
+/// like Fig. 6's axial shifts.
 const MOUSE_PROPULSION: (f64, f64) = (34.0, 1350.0);
-const MOUSE_AXIAL: [f64; 2] = [0.4, 1.0];
+const MOUSE_PAIR_AXIAL: f64 = 1.0;
 /// The pair's weights s.
 const PAIR_S: [f64; 3] = [0.3, 0.5, 0.7];
 /// The paper's speed bands, mouse-equivalent (cm/s): bending best below 5, lateral force to 15,
@@ -55,7 +58,8 @@ pub fn sweeps(rule: &Rule, mass: f64, grid: usize) -> Result<Vec<(String, SweepS
     let b = &base.body;
     let t = Body::default();
     let weight = (b.mass * b.gravity) / (t.mass * t.gravity);
-    let axial: Vec<f64> = MOUSE_AXIAL.iter().map(|a| a * b.max_displacement / t.max_displacement).collect();
+    let in_d = |a: f64| a * b.max_displacement / t.max_displacement;
+    let axial: Vec<f64> = AXIAL_SHIFTS.iter().map(|&a| in_d(a)).collect();
     let propulsion = linspace(MOUSE_PROPULSION.0 * weight, MOUSE_PROPULSION.1 * weight, grid);
     let mut out = Vec::new();
     for kind in KINDS {
@@ -74,7 +78,7 @@ pub fn sweeps(rule: &Rule, mass: f64, grid: usize) -> Result<Vec<(String, SweepS
                 propulsion: propulsion.clone(),
                 intensity: linspace(0.0, 1.0, grid),
                 s: PAIR_S.to_vec(),
-                axial_shift: vec![axial[1]],
+                axial_shift: vec![in_d(MOUSE_PAIR_AXIAL)],
                 base,
             },
         };
@@ -92,25 +96,22 @@ struct MassSummary {
     best: Vec<Vec<(f64, f64, f64)>>,
 }
 
-fn summarise(mass: f64, body: Body, by_kind: &[Vec<CellResult>]) -> MassSummary {
-    let mouse = Body::default();
+/// Each kind's best cell per 2-cm/s bin of mouse-equivalent speed that holds with every
+/// protocol phase doubled (`confirm::envelope`, as Figs. 6, 8 and 9 count): the mouse-equivalent
+/// speed is v sqrt(H0 / H), so those bins are bins of the body's own speed
+/// BIN sqrt(H / H0) wide.
+fn summarise(mass: f64, base: &Params, by_kind: &[Vec<CellResult>]) -> Res<MassSummary> {
+    let body = base.body;
+    let width = BIN * (body.height / Body::default().height).sqrt();
     let best = by_kind
         .iter()
         .map(|cells| {
-            let mut bins: Vec<Option<(f64, f64)>> = vec![None; 32];
-            for c in cells {
-                if let (Some(v), Some(k)) = (c.speed, c.steady_curvature()) {
-                    let equivalent = speed_at_froude(froude(v, &body), &mouse);
-                    let i = (equivalent / BIN).floor() as usize;
-                    if k > 0.0 && i < bins.len() && bins[i].is_none_or(|(kl, _)| k * body.length > kl) {
-                        bins[i] = Some((k * body.length, k));
-                    }
-                }
-            }
-            bins.iter().enumerate().filter_map(|(i, b)| b.map(|(kl, k)| ((i as f64 + 0.5) * BIN, kl, k))).collect()
+            let cells: Vec<&CellResult> = cells.iter().collect();
+            let points = confirm::envelope(base, &cells, width).map_err(|er| er.to_string())?;
+            Ok(points.iter().map(|p| ((p.speed / width) * BIN, p.curvature * body.length, p.curvature)).collect())
         })
-        .collect();
-    MassSummary { mass, body, best }
+        .collect::<Res<_>>()?;
+    Ok(MassSummary { mass, body, best })
 }
 
 /// The best of `kinds` (indices into KINDS) in a band: (kind, curvature x L), or None.
@@ -188,8 +189,10 @@ pub fn generate(study: &Study, out: &Path, shard: Option<(usize, usize)>, from_f
             write_atomic(&file, &sweep_file::render(&spec, shard, &results, true)).map_err(|er| format!("cannot write {}: {er}", file.display()))?;
             by_kind.push(results);
         }
-        let body = study.rule.body(mass).map_err(|e| e.to_string())?;
-        summaries.push(summarise(mass, body, &by_kind));
+        if shard.is_none() {
+            let base = study.rule.params(mass, &Params::default()).map_err(|e| e.to_string())?;
+            summaries.push(summarise(mass, &base, &by_kind)?);
+        }
     }
     if let Some((k, n)) = shard {
         return Ok(format!(
@@ -249,6 +252,7 @@ fn write_outputs(study: &Study, out: &Path, summaries: &[MassSummary]) -> Res<()
     // The winner of each band among the single strategies, and the pair's best there.
     let mut bands = String::from("rule,mass,band,winner,winner_curvature_x_length,runner_up,runner_up_curvature_x_length,pair_curvature_x_length\n");
     let mut table = String::new();
+    let mut per_bin = String::new();
     for s in summaries {
         let mut cells = Vec::new();
         for &band in &BANDS {
@@ -264,14 +268,20 @@ fn write_outputs(study: &Study, out: &Path, summaries: &[MassSummary]) -> Res<()
         let second = first.and_then(|v| overtakes(s, 1, 2, v));
         let at = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.0}"));
         let _ = writeln!(table, "| {} g | {} | {} | {} |", s.mass, cells.join(" | "), at(first), at(second));
+        let letters: String = bin_winners(s).iter().map(|&(v, k)| format!("{v:.0}{}", ["B", "F", "S"][k])).collect::<Vec<_>>().join(" ");
+        let _ = writeln!(per_bin, "| {} g | {letters} |", s.mass);
     }
     write("bands.csv", &bands)?;
     draw_bands(&out.join("bands.svg"), study, summaries)?;
     draw_curvature(&out.join("curvature.svg"), study, summaries)?;
     let mut index = String::new();
     let _ = writeln!(index, "# Turning strategies across body sizes: {rule}\n\n{}.\n", study.rule.description);
-    let _ = writeln!(index, "Generated by `quadturn scaling --rule {rule} --grid {} --out DIR`. The winning single strategy and its best steady curvature x L in each of the paper's bands (mouse-equivalent speed, cm/s), and the lowest speed bin (centre, mouse-equivalent cm/s) from which lateral force turns at least as sharply as bending, and lateral shift as lateral force:\n", study.grid);
+    let _ = writeln!(index, "Generated by `quadturn scaling --rule {rule} --grid {} --out DIR`. The winning single strategy and its best steady curvature x L (of the cells that hold with every protocol phase doubled) in each of the paper's bands (mouse-equivalent speed, cm/s), and the lowest speed bin (centre, mouse-equivalent cm/s) from which lateral force turns at least as sharply as bending, and lateral shift as lateral force:\n", study.grid);
     let _ = writeln!(index, "| mass | below 5 | 5-15 | 15-40 | lateral force >= bending from | lateral shift >= lateral force from |\n| --- | --- | --- | --- | --- | --- |\n{table}");
+    let _ = writeln!(
+        index,
+        "The winner of every 2-cm/s bin of mouse-equivalent speed with a steady turn, by the bin's centre (cm/s; B bending, F lateral force, S lateral shift):\n\n| mass | bins |\n| --- | --- |\n{per_bin}"
+    );
     let _ = writeln!(
         index,
         "![Bands](bands.svg)\n\n![Curvature](curvature.svg)\n\nData: scaling.csv (every bin), bands.csv (the table), cells/ (every cell, as sweep files)."
@@ -287,22 +297,35 @@ fn draw_bands(path: &Path, study: &Study, summaries: &[MassSummary]) -> Res<()> 
         study.rule.name
     );
     let n = summaries.len() as f64;
+    // The lowest bin drawn from a quarter of its width (a log axis has no 0).
+    let left = |v: f64| (v - BIN / 2.0).max(BIN / 4.0);
     figure(path, 640, &format!("Which strategy turns sharpest, by body mass ({})", study.rule.name), &caption, (1, 2), &mut |i, area| {
         let x_of = |s: &MassSummary, v: f64| if i == 0 { speed_at_froude(froude(v, &Body::default()), &s.body) } else { froude(v, &Body::default()) };
-        let (x_range, x_desc) = if i == 0 { ((0.3..1000.0).log_scale(), "speed (cm/s)") } else { ((1e-4..10.0).log_scale(), "Froude number v^2 / (g H)") };
+        // From the slowest bin's left edge to the fastest one's right edge, over every mass.
+        let edges = summaries.iter().flat_map(|s| bin_winners(s).into_iter().flat_map(move |(v, _)| [x_of(s, left(v)), x_of(s, v + BIN / 2.0)]));
+        let (lo, hi) = edges.fold((f64::INFINITY, 0.0f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
+        let (lo, hi) = if lo < hi { (lo / 1.2, hi * 1.2) } else { (0.1, 1.0) };
+        let x_desc = if i == 0 { "speed (cm/s)" } else { "Froude number v^2 / (g H)" };
+        // A row per mass, each labelled, and room above the top one for the key.
+        let rows = -0.6..n + 0.9;
         let mut chart = ChartBuilder::on(area)
             .caption(format!("{} {}", panel_letter(i), if i == 0 { "absolute speed" } else { "Froude number" }), ("sans-serif", 20))
             .margin(12)
             .x_label_area_size(44)
             .y_label_area_size(70)
-            .build_cartesian_2d(x_range, -0.5..n + 0.3)
+            .build_cartesian_2d((lo..hi).log_scale(), rows)
             .map_err(e)?;
         chart
             .configure_mesh()
             .disable_y_mesh()
             .x_desc(x_desc)
-            .y_labels(summaries.len())
-            .y_label_formatter(&|y| summaries.get(y.round().max(0.0) as usize).map_or(String::new(), |s| format!("{} g", s.mass)))
+            // Ticks a unit apart (a row each); a tick off a row, if any, stays blank.
+            .y_labels(summaries.len() + 2)
+            .y_label_formatter(&|y| {
+                let row = y.round();
+                let s = summaries.get(row.max(0.0) as usize).filter(|_| (y - row).abs() < 1e-6);
+                s.map_or(String::new(), |s| format!("{} g", s.mass))
+            })
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .draw()
@@ -311,7 +334,7 @@ fn draw_bands(path: &Path, study: &Study, summaries: &[MassSummary]) -> Res<()> 
             let y = row as f64;
             chart
                 .draw_series(bin_winners(s).into_iter().map(|(v, k)| {
-                    let (a, b) = (x_of(s, (v - BIN / 2.0).max(0.05)), x_of(s, v + BIN / 2.0));
+                    let (a, b) = (x_of(s, left(v)), x_of(s, v + BIN / 2.0));
                     Rectangle::new([(a, y - 0.4), (b, y + 0.4)], KIND_COLOURS[k].filled())
                 }))
                 .map_err(e)?;
@@ -369,12 +392,12 @@ mod tests {
             ["25g-bending.json", "25g-lateral-force.json", "25g-lateral-shift.json", "25g-bending+lateral-force.json"]
         );
         let (_, lf) = &mouse[1];
-        assert_eq!((lf.propulsion[0], lf.propulsion[4], lf.intensity[4], lf.axial_shift.clone()), (34.0, 1350.0, 500.0, vec![0.4, 1.0]));
+        assert_eq!((lf.propulsion[0], lf.propulsion[4], lf.intensity[4], lf.axial_shift.clone()), (34.0, 1350.0, 500.0, AXIAL_SHIFTS.to_vec()));
         let cat = sweeps(rule("similar").unwrap(), 3200.0, 5).unwrap();
         let (_, lf) = &cat[1];
         assert!((lf.propulsion[0] - 34.0 * 128.0).abs() < 1e-9 && (lf.intensity[4] - 500.0 * 128.0).abs() < 1e-6);
         let k = 128f64.powf(1.0 / 3.0);
-        assert!((lf.axial_shift[1] - k).abs() < 1e-12);
+        assert!((lf.axial_shift[5] - k).abs() < 1e-12 && (cat[3].1.axial_shift[0] - k).abs() < 1e-12);
         assert!(sweeps(rule("similar").unwrap(), 5000.0, 5).unwrap_err().contains("invalid mass = 5000"));
     }
 }
