@@ -5,7 +5,7 @@
 //! CSV: an identity comment line, the header (`sweep::CSV_HEADER`), one row per cell:
 //!
 //! ```text
-//! # quadturn-sweep version=0.1.0 spec=cd07ab917cdd3354 shard=2/8 cells=1600 rows=200
+//! # quadturn-sweep version=0.1.0 spec=5e6fed0154bdd88b shard=2/8 cells=1600 rows=200
 //! cell,propulsion,bending,...
 //! ```
 //!
