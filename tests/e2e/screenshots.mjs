@@ -94,6 +94,18 @@ async function docs() {
     console.log(`figures-view: ${await page.$eval('#fig-status', (e) => e.textContent)}`);
     await context.close();
   }
+  {
+    // The body-size control: the same kind of panel on a cat-sized body, in its own units.
+    const { page, context } = await open(vp, '?paused=1#figures');
+    await page.selectOption('#fig-kind', 'lateral-force');
+    await page.selectOption('#fig-body', 'cat');
+    await page.selectOption('#fig-resolution', '40');
+    await page.click('#fig-run');
+    await page.waitForFunction(() => /^done/.test(document.getElementById('fig-status').textContent), null, { polling: 250, timeout: 300_000 });
+    await page.screenshot({ path: path.join(DOCS, 'figures-cat.png') });
+    console.log(`figures-cat: ${await page.$eval('#fig-status', (e) => e.textContent)}`);
+    await context.close();
+  }
 }
 
 /** The states a person meets: menus open, an info box, a fall, locked sliders, the tablet's touch. */
