@@ -241,11 +241,14 @@ test('P4. touch at 820x1180: a vertical swipe on the view scrolls and does not p
 
 // ---------------------------------------------------------------- Reset all, projector, CSP
 
-test('P5. Reset all restores every default: controls, speed, playing, view options, projector, screen, tools, ghost; the address too', { timeout: TEST_TIMEOUT }, async () => {
+test('P5. Reset all restores every default: controls, speed, playing, view options, projector, screen, tools, ghost, the Figures form; the address too', { timeout: TEST_TIMEOUT }, async () => {
   // The defaults as a fresh page shows them.
   let fresh;
+  let freshFigures;
   await withPage('?paused=1', async ({ page }) => {
     fresh = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll('.slider input')].map((i) => [i.id, i.type === 'checkbox' ? i.checked : i.value])));
+    await page.waitForFunction(() => document.getElementById('fig-status').textContent === 'Not run yet.');
+    freshFigures = await page.$eval('#fig-form', (f) => [...f.elements].filter((e) => e.id).map((e) => [e.id, e.value, e.getAttribute('max')]));
   });
   await withPage('?propulsion=700&bending=-0.3&lateral-shift=0.2&speed=2&paused=1&projector=1#steer', async ({ page }) => {
     await page.click('#view-toggle');
@@ -262,6 +265,14 @@ test('P5. Reset all restores every default: controls, speed, playing, view optio
     await page.click('#play');
     await sleep(1500);
     assert.equal(await page.evaluate(() => document.documentElement.classList.contains('contrast')), true);
+    // The Figures screen: another body, strategy and grid, and a panel computed on them.
+    await page.click('#tab-figures');
+    await page.selectOption('#fig-body', 'cat');
+    await page.selectOption('#fig-kind', 'lateral-shift');
+    await page.selectOption('#fig-resolution', '10');
+    await page.click('#fig-run');
+    await page.waitForFunction(() => /^done/.test(document.getElementById('fig-status').textContent), null, { polling: 100, timeout: 60_000 });
+    const figuresForm = () => page.$eval('#fig-form', (f) => [...f.elements].filter((e) => e.id).map((e) => [e.id, e.value, e.getAttribute('max')]));
 
     await page.click('#reset-all');
     await sleep(300);
@@ -283,6 +294,8 @@ test('P5. Reset all restores every default: controls, speed, playing, view optio
     assert.ok((await readNumber(page, 'out-time')) < 1, 'the model from the start');
     assert.equal(new URL(page.url()).search + new URL(page.url()).hash, '', 'the address without settings or screen');
     assert.equal(await mode(page), 'manual');
+    assert.deepEqual(await figuresForm(), freshFigures, 'the Figures form as on a fresh page: Table 1\'s mouse');
+    assert.deepEqual(await Promise.all(['fig-status', 'fig-caption', 'fig-hover'].map((id) => text(page, id))), ['Not run yet.', '', 'No cell selected.'], 'nothing computed');
   });
 });
 

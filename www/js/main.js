@@ -209,6 +209,7 @@ async function main() {
     ghost.clear();
     sequence.resetForm();
     steer.resetForm();
+    document.dispatchEvent(new CustomEvent('quadturn-reset-all')); // the Figures screen's form
     play.resetAll(defaults);
     projector(false);
     steerTabs.select('goal');

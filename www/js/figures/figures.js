@@ -319,6 +319,24 @@ ready.then(({ bodies, table }) => {
   select.replaceChildren(...bodies.map((b) => new Option(b.name, b.id, b.id === MOUSE, b.id === MOUSE)));
   select.addEventListener('change', () => bodyChanged(bodies, table));
   bodyChanged(bodies, table);
+  // Reset all (main.js): the form as the markup has it (Table 1's mouse), nothing computed, so
+  // that the next class does not meet the last one's cat-sized panel.
+  document.addEventListener('quadturn-reset-all', () => {
+    stop();
+    $('fig-form').reset();
+    shownBody = null; // the markup's axial shift is in the mouse's cm already
+    kindChanged();
+    bodyChanged(bodies, table);
+    for (const id of ['fig-axial-shift', 'fig-s']) $(id).removeAttribute('aria-invalid');
+    Object.assign(state, { grid: null, results: [], done: 0, hover: null, cursor: null });
+    $('fig-loaded').textContent = '';
+    $('fig-watch').hidden = true;
+    status('Not run yet.', false);
+    showCaption();
+    showCell(null);
+    buttons();
+    draw();
+  });
 }, () => {});
 $('fig-form').addEventListener('submit', (e) => {
   e.preventDefault();
