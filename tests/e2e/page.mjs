@@ -239,6 +239,29 @@ test('P4. touch at 820x1180: a vertical swipe on the view scrolls and does not p
   }, { viewport: { width: 820, height: 1180 }, touch: true });
 });
 
+// A tap has no hover before it, and the focus it gives the map picks the first cell: the cell
+// read out and highlighted must still be the one tapped, which is the one loaded.
+test('P4c. touch: a tapped cell of the figures map is the one read out and the one loaded', { timeout: TEST_TIMEOUT }, async () => {
+  await withPage('?paused=1#figures', async ({ page }) => {
+    await page.selectOption('#fig-resolution', '10');
+    await page.tap('#fig-run');
+    await waitFor(async () => /^done/.test(await text(page, 'fig-status')), 60_000, { label: 'the panel' });
+    await page.evaluate(() => document.addEventListener('quadturn-load', (e) => { window.__figLoad = e.detail; }));
+    const box = await page.$eval('#fig-heatmap', (c) => {
+      const r = c.getBoundingClientRect();
+      const [x, y, w, h] = c.dataset.plot.split(' ').map(Number);
+      return { x: r.left + x, y: r.top + y, w, h };
+    });
+    await page.touchscreen.tap(box.x + box.w * 0.65, box.y + box.h * 0.8);
+    const loaded = await waitFor(() => page.evaluate(() => window.__figLoad ?? null), 5000, { label: 'a quadturn-load event' });
+    const readout = await text(page, 'fig-hover');
+    const shown = Number(readout.match(/^propulsion (\d+) dyn/)?.[1]);
+    assert.ok(loaded.propulsion > 34, `a cell right of the first column: ${loaded.propulsion} dyn`);
+    assert.equal(shown, Math.round(loaded.propulsion), `the readout (${readout}) is the loaded cell's`);
+    assert.match(readout, new RegExp(`body bending ${loaded.bending.toFixed(2)} rad`));
+  }, { viewport: { width: 820, height: 1180 }, touch: true });
+});
+
 // ---------------------------------------------------------------- Reset all, projector, CSP
 
 test('P5. Reset all restores every default: controls, speed, playing, view options, projector, screen, tools, ghost, the Figures form; the address too', { timeout: TEST_TIMEOUT }, async () => {

@@ -413,7 +413,8 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
     assert.notEqual(force.v, before, '#ctl-lateral-force changed');
     assert.ok(Math.abs(Number(await value(page, 'ctl-propulsion')) - detail.propulsion) <= 5, '#ctl-propulsion took the cell value');
     assert.equal(Number(await value(page, 'ctl-axial-shift')), 1);
-    assert.match(await text(page, 'fig-loaded'), /^Loaded into the model: propulsion \d+ dyn/);
+    // It says what the model took: the sliders' values, not the cell's unrounded ones.
+    assert.equal(await text(page, 'fig-loaded'), `Loaded into the model, on the sliders' steps: propulsion ${await value(page, 'ctl-propulsion')} dyn · lateral force ${force.v} dyn.`);
     assert.equal(await page.isVisible('#fig-watch'), true, 'a way to see the cell walk');
     assert.equal(await page.evaluate(() => document.body.dataset.screen), 'figures', 'loading a cell keeps the figures on screen');
     console.log(`figures: loaded cell ${JSON.stringify(detail)} -> slider lateral force ${force.v} dyn`);
@@ -468,7 +469,9 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     assert.equal(loads, 0, 'no quadturn-load for another body');
     assert.equal(await page.isVisible('#fig-watch'), false);
     // The CSV is the cat's sweep: its identity line, the header, 100 rows at the cat's propulsion.
-    const csv = (await downloadOf(page, '#fig-csv')).bytes.toString();
+    const download = await downloadOf(page, '#fig-csv');
+    assert.equal(download.name, 'quadturn-sweep-cat.csv', 'the file says whose sweep it is');
+    const csv = download.bytes.toString();
     const lines = csv.trim().split('\n');
     assert.equal(lines.length, 102);
     // ... byte for byte what `quadturn sweep` writes for the same grid on the same body.
@@ -483,9 +486,13 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
       '--max-displacement', String(b.maxDisplacement), '--mass', String(b.mass), '--friction', String(b.friction), '--dt', String(plan.dt),
     ]);
     assert.equal(csv, native, "the cat's CSV is the CLI's sweep of the cat");
-    // Back to the mouse: Table 1's shift again, and the mouse's maxima.
-    await page.selectOption('#fig-body', 'mouse');
+    // Back to the mouse: Table 1's shift again, and the mouse's maxima; going round the bodies
+    // does not round the shift again at every step.
+    for (const b of ['mouse', 'shrew', 'mouse', 'rat', 'guinea-pig', 'mouse']) await page.selectOption('#fig-body', b);
     assert.equal(Number(await page.inputValue('#fig-axial-shift')), 1);
+    await page.selectOption('#fig-body', 'cat');
+    assert.equal(Number(await page.inputValue('#fig-axial-shift')), axial, 'the same cat shift after the round');
+    await page.selectOption('#fig-body', 'mouse');
     assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 500 dyn/);
     // A shift beyond the cat's range is refused, naming the parameter and the cat's range.
     await page.selectOption('#fig-body', 'cat');

@@ -163,6 +163,8 @@ async function main() {
   document.addEventListener('quadturn-load', (e) => {
     play.load({ ...defaults, ...e.detail });
     if (!play.loop.playing) play.loop.setPlaying(true);
+    // What the model took: the sliders' values, on their steps.
+    document.dispatchEvent(new CustomEvent('quadturn-loaded', { detail: play.values() }));
   });
 
   new Tour($('screen-tour'), {

@@ -199,6 +199,14 @@ function cancel() {
   if (hadFocus) $('fig-run').focus(); // the Cancel button is disabled now
 }
 
+/** What the live model took for a loaded cell, on the sliders' steps (from main.js). */
+document.addEventListener('quadturn-loaded', (e) => {
+  if (!state.grid) return;
+  const c = e.detail;
+  const parts = [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`, ...state.grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}`)];
+  $('fig-loaded').textContent = `Loaded into the model, on the sliders' steps: ${parts.join(' · ')}.`;
+});
+
 /** Load a cell's parameters into the live model (main.js listens). */
 function load(cell) {
   if (!state.grid || !cell) return;
@@ -209,8 +217,9 @@ function load(cell) {
     return;
   }
   const detail = cellControls(state.grid, cell.col, cell.row);
-  document.dispatchEvent(new CustomEvent('quadturn-load', { detail }));
   $('fig-loaded').textContent = `Loaded into the model: ${controlsText(state.grid, cell.col, cell.row)}.`;
+  // main.js answers with 'quadturn-loaded' and what the sliders took (they snap to their steps).
+  document.dispatchEvent(new CustomEvent('quadturn-load', { detail }));
   $('fig-watch').hidden = false;
 }
 
@@ -225,9 +234,12 @@ function download(blob, name) {
   setTimeout(() => URL.revokeObjectURL(url), 1000); // after the browser has started the download
 }
 
+/** "quadturn-sweep" for Table 1's mouse, "quadturn-sweep-cat" for another body. */
+const fileStem = () => `quadturn-sweep${state.grid?.body ? `-${state.grid.body.id}` : ''}`;
+
 function exportCsv() {
   if (!state.grid || !state.done) return;
-  download(new Blob([toCsv(state.grid, state.results)], { type: 'text/csv' }), 'quadturn-sweep.csv');
+  download(new Blob([toCsv(state.grid, state.results)], { type: 'text/csv' }), `${fileStem()}.csv`);
 }
 
 /** Lines of at most `width` px, broken at spaces. */
@@ -272,7 +284,7 @@ function exportPng() {
   ctx.textBaseline = 'top';
   lines.forEach((line, i) => ctx.fillText(line, 12, h + 6 + i * font * 1.35));
   c.toBlob((blob) => {
-    if (blob) download(blob, 'quadturn-sweep.png');
+    if (blob) download(blob, `${fileStem()}.png`);
     else status('error: the browser could not encode the PNG');
   }, 'image/png');
 }
@@ -288,16 +300,20 @@ kindChanged();
 
 // The body: the axial shift keeps its share of the limb's reach D, the strategies' ranges and
 // the hints follow the body's maxima.
+// The axial shift as a share of the shown body's D, from what was typed (or the markup's): a
+// body change shows it in the new body's cm without rounding the rounded value again.
 let shownBody = null;
+let axialShare = null;
+$('fig-axial-shift').addEventListener('input', () => {
+  axialShare = shownBody ? Number($('fig-axial-shift').value) / shownBody.body.maxDisplacement : null;
+});
 function bodyChanged(bodies, table) {
   const body = bodies.find((b) => b.id === $('fig-body').value) ?? bodies.find((b) => b.id === MOUSE);
   const mouse = bodies.find((b) => b.id === MOUSE);
   const reach = body.body.maxDisplacement / mouse.body.maxDisplacement;
   const input = $('fig-axial-shift');
-  const old = Number(input.value);
-  if (shownBody && Number.isFinite(old)) {
-    input.value = short(old * body.body.maxDisplacement / shownBody.body.maxDisplacement);
-  }
+  if (!shownBody || axialShare === null) axialShare = Number(input.value) / (shownBody ?? mouse).body.maxDisplacement;
+  if (shownBody && Number.isFinite(axialShare)) input.value = short(axialShare * body.body.maxDisplacement);
   shownBody = body;
   input.max = short(2 * reach);
   input.step = short(0.05 * reach, 3);
@@ -311,6 +327,9 @@ function bodyChanged(bodies, table) {
     ? "The paper's: 0 (Fig. 5); 1 cm for bending and lateral force, 0.4 cm for lateral shift (Fig. 7)."
     : `The paper's, scaled to this body's reach: 0 (Fig. 5); ${short(reach)} cm for bending and lateral force, ${short(0.4 * reach)} cm for lateral shift (Fig. 7).`;
   $('fig-body-hint').hidden = mouseBody;
+  $('fig-keys').textContent = mouseBody
+    ? 'Point at or tap a cell, or use the arrow keys on the map, to read it; click, tap or press Enter to load it into the model.'
+    : "Point at or tap a cell, or use the arrow keys on the map, to read it. The live model walks Table 1's mouse, so this body's cells are read, not loaded.";
   const b = body.body;
   $('fig-body-hint').textContent = mouseBody ? '' : `Table 1's mouse scaled to ${body.mass} g (${body.rule} rule): L ${short(b.length, 1)}, H ${short(b.height, 1)}, h ${short(b.halfWidth, 1)} cm.`;
 }
@@ -325,6 +344,7 @@ ready.then(({ bodies, table }) => {
     stop();
     $('fig-form').reset();
     shownBody = null; // the markup's axial shift is in the mouse's cm already
+    axialShare = null;
     kindChanged();
     bodyChanged(bodies, table);
     for (const id of ['fig-axial-shift', 'fig-s']) $(id).removeAttribute('aria-invalid');
@@ -367,7 +387,10 @@ canvas.addEventListener('pointerleave', () => {
 canvas.addEventListener('click', (e) => {
   const cell = heatmap.cellAt(e.clientX, e.clientY);
   if (!cell) return;
+  // A tap has no hover before it, and its focus chose the first cell: show the one tapped.
   state.cursor = cell;
+  showCell(cell);
+  draw();
   load(cell);
 });
 

@@ -101,7 +101,8 @@ export function describe(grid, results) {
     stable += column.filter((r) => r.stable).length;
   }
   const total = grid.n * grid.n;
-  const [a, b] = grid.strategies;
+  // Each maximum as the strategy select shows it (the body's, to its unit's digits).
+  const [a, b] = grid.strategies.map((st) => ({ ...st, max: short(st.max, digitsFor(st.unit)) }));
   const [p0, p1] = [grid.propulsion[0], grid.propulsion[grid.propulsion.length - 1]];
   let what = `${a.title}, 0 to ${a.max} ${a.unit}`;
   if (grid.opposed) {
