@@ -156,7 +156,7 @@ fn bad_opposed_input_is_one_line_with_exit_2_and_writes_nothing() {
         // of lateral shift), so an axial shift past 0.4 D is what fails here.
         (
             with(&["--opposed", "lateral-force+lateral-shift", "--max-displacement", "2"]),
-            "invalid axial-shift = 1: valid range is [0, 0.8] cm (for this body's D)",
+            "invalid axial-shift = 1: valid range is [0, 0.8] cm (for this body's maximal limb displacement D)",
         ),
         (
             vec![

@@ -332,8 +332,11 @@ impl ParamSpec {
             Scaling::Fixed => "",
             Scaling::Weight => " (for this body's weight)",
             Scaling::HalfWidth => " (for this body's half width)",
-            Scaling::MaxDisplacement => " (for this body's D)",
+            Scaling::MaxDisplacement => " (for this body's maximal limb displacement D)",
         };
+        // A scaled bound is shown to 4 significant digits, rounded toward the inside of the
+        // range: every value the text calls valid is (7.113 for 0.4 D = 7.11311... cm).
+        let (min, max) = if k == 1.0 { (min, max) } else { (inward(min, true), inward(max, false)) };
         format!(
             "{}{}, {}{} {}{scaled}",
             if self.min_exclusive { '(' } else { '[' },
@@ -360,6 +363,16 @@ impl ParamSpec {
             Err(ParamError::new(self.name, value, self.range_text_for(body)))
         }
     }
+}
+
+/// `x` to 4 significant digits, rounded up (`up`) or down.
+fn inward(x: f64, up: bool) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let p = 10f64.powi(3 - x.abs().log10().floor() as i32);
+    let y = if up { (x * p).ceil() } else { (x * p).floor() };
+    y / p
 }
 
 fn fmt_num(x: f64) -> String {
@@ -553,7 +566,14 @@ mod tests {
         assert_eq!(e, "invalid lateral-shift = 2: valid range is (-2, 2) cm (for this body's half width)");
         let e =
             Controls { axial_shift: 0.81, ..Controls::default() }.validate_against(&Body { max_displacement: 2.0, ..Body::default() }).unwrap_err().to_string();
-        assert_eq!(e, "invalid axial-shift = 0.81: valid range is [0, 0.8] cm (for this body's D)");
+        assert_eq!(e, "invalid axial-shift = 0.81: valid range is [0, 0.8] cm (for this body's maximal limb displacement D)");
+        // A scaled bound to 4 digits, inside the range: the cat's 0.4 D = 7.11311... cm.
+        let cat = Body { max_displacement: 17.782794100389228, ..Body::default() };
+        let e = Controls { axial_shift: 9.0, ..Controls::default() }.validate_against(&cat).unwrap_err().to_string();
+        assert_eq!(e, "invalid axial-shift = 9: valid range is [0, 7.113] cm (for this body's maximal limb displacement D)");
+        assert!(Controls { axial_shift: 7.113, ..Controls::default() }.validate_against(&cat).is_ok());
+        let e = Controls { lateral_shift: -0.71, ..Controls::default() }.validate_against(&Body { half_width: 0.7079457843841379, ..Body::default() });
+        assert_eq!(e.unwrap_err().to_string(), "invalid lateral-shift = -0.71: valid range is (-0.7079, 0.7079) cm (for this body's half width)");
         // Table 1's body: the table's ranges, unmarked.
         assert_eq!(spec(ParamId::Propulsion).range_text_for(&Body::default()), "[10, 2000] dyn");
     }
