@@ -568,12 +568,12 @@ mod tests {
             Controls { axial_shift: 0.81, ..Controls::default() }.validate_against(&Body { max_displacement: 2.0, ..Body::default() }).unwrap_err().to_string();
         assert_eq!(e, "invalid axial-shift = 0.81: valid range is [0, 0.8] cm (for this body's maximal limb displacement D)");
         // A scaled bound to 4 digits, inside the range: the cat's 0.4 D = 7.11311... cm.
-        let cat = Body { max_displacement: 17.782794100389228, ..Body::default() };
+        let cat = Body { max_displacement: 5.0 * 160f64.powf(0.25), ..Body::default() };
         let e = Controls { axial_shift: 9.0, ..Controls::default() }.validate_against(&cat).unwrap_err().to_string();
         assert_eq!(e, "invalid axial-shift = 9: valid range is [0, 7.113] cm (for this body's maximal limb displacement D)");
         assert!(Controls { axial_shift: 7.113, ..Controls::default() }.validate_against(&cat).is_ok());
-        let e = Controls { lateral_shift: -0.71, ..Controls::default() }.validate_against(&Body { half_width: 0.7079457843841379, ..Body::default() });
-        assert_eq!(e.unwrap_err().to_string(), "invalid lateral-shift = -0.71: valid range is (-0.7079, 0.7079) cm (for this body's half width)");
+        let e = Controls { lateral_shift: -0.71, ..Controls::default() }.validate_against(&Body { half_width: 0.4f64.powf(0.375), ..Body::default() });
+        assert_eq!(e.unwrap_err().to_string(), "invalid lateral-shift = -0.71: valid range is (-0.7092, 0.7092) cm (for this body's half width)");
         // Table 1's body: the table's ranges, unmarked.
         assert_eq!(spec(ParamId::Propulsion).range_text_for(&Body::default()), "[10, 2000] dyn");
     }
