@@ -38,25 +38,7 @@ fn the_standard_run_matches_its_fixture_bit_for_bit() {
     // Through text, as the fixture was: serde_json's float parsing is not always correctly
     // rounded, and the shortest round-trip text names each double exactly.
     let got: serde_json::Value = serde_json::from_str(&serde_json::to_string(&o).unwrap()).unwrap();
-    for key in [
-        "stable",
-        "speed",
-        "curvature",
-        "curvature_spread",
-        "stride_frequency",
-        "stride_frequencies",
-        "strides",
-        "gait_locked",
-        "phase_lags",
-        "straight_curvature",
-        "straight_baseline",
-        "steady",
-        "duty_factors",
-        "duty_ratio_fore",
-        "duty_ratio_hind",
-        "strides_measured",
-        "duration",
-    ] {
+    for key in PINNED_KEYS {
         assert_eq!(got[key], fixture[key], "{key}");
     }
 }

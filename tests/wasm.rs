@@ -1,6 +1,8 @@
 //! The exported wasm API, under Node (`wasm-pack test --node`).
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+use common::PINNED_KEYS;
 use quadturn::wasm::{bodies, check_control, control_table, frame_layout, panel_column, panel_plan, parse_control, presets, run_protocol, Simulation};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -123,25 +125,7 @@ fn the_standard_run_equals_the_native_one() {
     // Through text, as the fixture was (tests/numerics.rs says why).
     let o: serde_json::Value = serde_json::from_str(&o.to_string()).unwrap();
     // The CLI's JSON (the fixture) in snake_case; the JS API's names are camelCase.
-    for key in [
-        "stable",
-        "speed",
-        "curvature",
-        "curvature_spread",
-        "stride_frequency",
-        "stride_frequencies",
-        "strides",
-        "gait_locked",
-        "phase_lags",
-        "straight_curvature",
-        "straight_baseline",
-        "steady",
-        "duty_factors",
-        "duty_ratio_fore",
-        "duty_ratio_hind",
-        "strides_measured",
-        "duration",
-    ] {
+    for key in PINNED_KEYS {
         let js = camel(key);
         assert!(same(&o[&js], &camel_keys(&fixture[key])), "{js}: {} against {}", o[&js], fixture[key]);
     }

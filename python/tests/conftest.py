@@ -3,6 +3,8 @@
 import os
 import pathlib
 import subprocess
+import threading
+import time
 
 import pytest
 
@@ -20,5 +22,24 @@ def cli():
         out = subprocess.run([str(path), *map(str, args)], capture_output=True, text=True)
         assert out.returncode == 0, f"quadturn {' '.join(map(str, args))} exited {out.returncode}: {out.stderr}"
         return out.stdout
+
+    return call
+
+
+@pytest.fixture
+def ticks_while():
+    """Run `work()` in another thread; (ticks, seconds): how often this thread got a 1-ms turn
+    meanwhile, and how long it took. A call that held the GIL would leave it no turn."""
+
+    def call(work):
+        thread = threading.Thread(target=work)
+        start = time.perf_counter()
+        thread.start()
+        ticks = 0
+        while thread.is_alive():
+            ticks += 1
+            time.sleep(0.001)
+        thread.join()
+        return ticks, time.perf_counter() - start
 
     return call

@@ -2,8 +2,6 @@
 
 import copy
 import math
-import threading
-import time
 
 import pytest
 
@@ -137,21 +135,8 @@ def test_copies_are_independent():
     assert other.state != fork.state and other.time == fork.time
 
 
-def test_the_gil_is_released_while_advancing():
+def test_the_gil_is_released_while_advancing(ticks_while):
     sim = quadturn.Simulation(propulsion=330, axial_shift=1)
-    done = threading.Event()
-
-    def work():
-        sim.advance(2000)
-        done.set()
-
-    thread = threading.Thread(target=work)
-    start = time.perf_counter()
-    thread.start()
-    ticks = 0
-    while not done.is_set():
-        ticks += 1
-        time.sleep(0.001)
-    thread.join()
-    assert time.perf_counter() - start > 0.05
+    ticks, elapsed = ticks_while(lambda: sim.advance(2000))
+    assert elapsed > 0.05
     assert ticks > 10

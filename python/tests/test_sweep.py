@@ -5,8 +5,6 @@ import io
 import os
 import subprocess
 import sys
-import threading
-import time
 
 import numpy as np
 import pytest
@@ -102,23 +100,13 @@ def test_to_pandas_gives_the_columns_or_says_what_it_needs():
     assert isinstance(df, pandas.DataFrame)
 
 
-def test_the_gil_is_released_while_a_sweep_runs():
-    done = threading.Event()
+def test_the_gil_is_released_while_a_sweep_runs(ticks_while):
     result = {}
 
     def work():
         result["r"] = quadturn.sweep(strategy="lateral_force", propulsion=(34, 60, 4), intensity=(0, 500, 4), axial_shift=[0.5, 1])
-        done.set()
 
-    thread = threading.Thread(target=work)
-    start = time.perf_counter()
-    thread.start()
-    ticks = 0
-    while not done.is_set():
-        ticks += 1
-        time.sleep(0.001)
-    thread.join()
-    elapsed = time.perf_counter() - start
+    ticks, elapsed = ticks_while(work)
     assert elapsed > 0.05, "the sweep is long enough to tell"
     # Holding the GIL, the sweep would leave this thread no turn until it ends.
     assert ticks > 10, (ticks, elapsed)

@@ -22,3 +22,25 @@ pub fn outcome_at_dt(c: Controls, dt: f64) -> Outcome {
     p.numerics.dt = dt;
     run(&p, &protocol).expect("valid parameters")
 }
+
+/// The keys of the standard run's outcome pinned by tests/fixtures/standard_run.json, compared
+/// natively (tests/numerics.rs) and through the wasm API (tests/wasm.rs, in camelCase).
+pub const PINNED_KEYS: [&str; 17] = [
+    "stable",
+    "speed",
+    "curvature",
+    "curvature_spread",
+    "stride_frequency",
+    "stride_frequencies",
+    "strides",
+    "gait_locked",
+    "phase_lags",
+    "straight_curvature",
+    "straight_baseline",
+    "steady",
+    "duty_factors",
+    "duty_ratio_fore",
+    "duty_ratio_hind",
+    "strides_measured",
+    "duration",
+];

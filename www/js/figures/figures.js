@@ -109,7 +109,7 @@ function readForm(bodies) {
     if (!(s >= 0 && s <= 1)) throw fieldError('fig-s', 's: enter a number from 0 to 1');
   }
   // Table 1's mouse is the panels' default body: its requests (and CSV) are the CLI's own.
-  return { kind, n, axialShift, s, ...(body && body.id !== MOUSE ? { mass: body.mass, body } : {}) };
+  return { kind, n, axialShift, s, ...(body && body.id !== MOUSE ? { body } : {}) };
 }
 
 async function compute() {

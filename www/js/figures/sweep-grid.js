@@ -44,14 +44,14 @@ export function parseKind(kind) {
 
 /**
  * The grid for a kind (see parseKind), a resolution n (n × n cells), an axial shift (cm), for
- * pairs s, and for another body than Table 1's its `mass` and `body` (a bodies() row), as the
+ * pairs s, and for another body than Table 1's its `body` (a bodies() row), as the
  * model plans it. `table` is the model's strategies(); each strategy's `max` is the body's.
  */
-export function makeGrid({ kind, n, axialShift, s, mass, body }, table) {
+export function makeGrid({ kind, n, axialShift, s, body }, table) {
   const parsed = parseKind(kind);
   const strategies = parsed?.names.map((name) => table.find((t) => t.name === name));
   if (!parsed || strategies.some((x) => !x)) throw new Error(`unknown strategy or pair "${kind}"`);
-  const request = { kind, n, axialShift, ...(parsed.pair ? { s } : {}), ...(mass !== undefined ? { mass } : {}) };
+  const request = { kind, n, axialShift, ...(parsed.pair ? { s } : {}), ...(body ? { mass: body.mass } : {}) };
   const plan = panelPlan(request);
   return {
     ...parsed, kind, n, axialShift, s: plan.s ?? null, request, body: body ?? null,
