@@ -9,6 +9,7 @@
 
 mod events;
 mod failure;
+mod forces;
 mod snapshot;
 mod transitions;
 
@@ -20,12 +21,10 @@ use crate::model::limbs::{LimbEvent, LimbState, Phase};
 use crate::model::params::{Controls, DisplacementReference, ParamError, Params};
 use crate::model::support::{LoadMap, SupportLine};
 use events::N_EV;
+use forces::Pushers;
 use glam::DVec2;
 use serde::Serialize;
 
-/// Below this paw-to-target distance (cm) the propulsion direction is the segment axis: at an
-/// unshifted touchdown the displacement is zero and has no direction.
-const MIN_DISPLACEMENT: f64 = 1e-9;
 /// COM height, as a fraction of H, below which two-limb support counts as a fall.
 pub const MIN_COM_HEIGHT_FRACTION: f64 = 0.5;
 /// Largest axial shift the starting stagger is laid out for, as a fraction of D: 1 cm for the
@@ -80,7 +79,7 @@ pub struct Simulation {
     /// The support line while exactly two limbs are down.
     line: Option<SupportLine>,
     /// What the force law needs of each stance limb, in `stance` order.
-    pushers: [Pusher; 4],
+    pushers: Pushers,
     /// Net force and torque at the current state, when the last step's balance check computed
     /// them; cleared by anything that changes the state or the support.
     net_at_state: Option<(DVec2, f64)>,
@@ -109,16 +108,6 @@ pub struct Stats {
     pub events_located: u64,
     /// Trial RK4 steps spent locating them.
     pub locate_steps: u64,
-}
-
-/// A stance limb as the force law sees it.
-#[derive(Clone, Copy, Debug, Default)]
-struct Pusher {
-    paw: DVec2,
-    target: DVec2,
-    push_frame: DVec2,
-    /// Lateral force (dyn): the control's value for forelimbs, zero for hindlimbs.
-    lateral: f64,
 }
 
 impl Simulation {
@@ -163,7 +152,7 @@ impl Simulation {
             stance: [0, 1, 2, 3],
             n_stance: 4,
             line: None,
-            pushers: [Pusher::default(); 4],
+            pushers: Pushers::default(),
             net_at_state: None,
             load_map: None,
             failure: None,
@@ -203,6 +192,16 @@ impl Simulation {
     /// The footfall record: every touchdown and liftoff so far, in time order.
     pub fn events(&self) -> &[LimbEvent] {
         &self.events
+    }
+
+    /// Keep only the footfalls `keep` accepts (a long run drops those it will not read).
+    pub fn retain_events(&mut self, keep: impl FnMut(&LimbEvent) -> bool) {
+        self.events.retain(keep);
+    }
+
+    /// The footfall record, moved out (the simulation's is left empty).
+    pub fn take_events(&mut self) -> Vec<LimbEvent> {
+        std::mem::take(&mut self.events)
     }
 
     /// Forget the footfall record before index `keep_from` (for long interactive runs).
@@ -349,50 +348,26 @@ impl Simulation {
         }
     }
 
-    /// Horizontal force on the body from stance limb `i` (propulsion plus lateral force) and
-    /// its lever arm r_i - r_c, world frame.
-    #[inline]
-    fn limb_force(&self, p: &Pusher, rot: Rot, pos: DVec2) -> (DVec2, DVec2) {
-        let rel = p.paw - pos;
-        // Propulsion F0 points from the paw toward its nominal target in body coordinates
-        // ("along paw displacement relative to the nominal target"), so a touchdown shift
-        // gives a component opposite to the shift. Rotations commute in the plane, so the
-        // segment-frame turn can be applied to the world-frame vector.
-        let d = rot.apply(p.target) - rel;
-        let len = d.length();
-        let f0 = self.params.controls.propulsion;
-        let dir = if len > MIN_DISPLACEMENT { d * (f0 / len) } else { rot.0 * f0 };
-        // Lateral force: forelimbs only, perpendicular to the body axis, toward the turn.
-        let f = Rot(p.push_frame).apply(dir) + rot.0.perp() * p.lateral;
-        (f, rel)
-    }
-
     /// Net horizontal force (dyn) and yaw torque (dyn cm) on the body; `rot` is its yaw.
     #[inline]
     fn net_force(&self, rot: Rot, y: &State) -> (DVec2, f64) {
         let b = &self.params.body;
-        // Every slot's force first, in one loop the compiler can vectorise (the slots past
-        // `n_stance` hold stale or default pushers and are discarded), then the stance slots
+        // Every slot's force (the slots past `n_stance` are discarded), then the stance slots
         // summed in order as (forelimbs) + (hindlimbs), like `pair_sum`, so mirror images stay
         // exact.
-        let mut f = [DVec2::ZERO; 4];
-        let mut m = [0.0; 4];
-        for k in 0..4 {
-            let (fk, rel) = self.limb_force(&self.pushers[k], rot, y.pos);
-            f[k] = fk;
-            m[k] = rel.perp_dot(fk); // M_i = (r_i - r_c) x F_i (Eq. 2)
-        }
+        let f = self.pushers.forces(rot, y.pos, self.params.controls.propulsion);
         let sum = |slots: std::ops::Range<usize>| {
-            let (mut f_sum, mut m_sum) = (DVec2::ZERO, 0.0);
+            let (mut f_x, mut f_y, mut m) = (0.0, 0.0, 0.0);
             for k in slots {
-                f_sum += f[k];
-                m_sum += m[k];
+                f_x += f.x[k];
+                f_y += f.y[k];
+                m += f.torque[k];
             }
-            (f_sum, m_sum)
+            (f_x, f_y, m)
         };
         let (fore, hind) = (sum(0..self.n_fore), sum(self.n_fore..self.n_stance));
-        let mut force = fore.0 + hind.0;
-        let mut torque = fore.1 + hind.1;
+        let mut force = DVec2::new(fore.0 + hind.0, fore.1 + hind.1);
+        let mut torque = fore.2 + hind.2;
         force -= y.vel * b.friction; // viscous friction (Eq. 1)
         if let Some(line) = &self.line {
             let z = line.z(y.pos);

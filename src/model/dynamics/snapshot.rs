@@ -59,21 +59,22 @@ impl Simulation {
     pub fn snapshot(&self) -> Snapshot {
         let (y, rot) = (&self.state, self.rot);
         let (loads, total) = self.loads_at(y.pos, y.vel).unwrap_or(([0.0; 4], 0.0));
+        let forces = self.pushers.forces(rot, y.pos, self.params.controls.propulsion);
         let limbs = Limb::ALL.map(|l| {
             let i = l.index();
             let g = &self.geom.limbs[i];
             let s = &self.limbs[i];
             let target = y.pos + rot.apply(g.target);
             let stance = s.phase == Phase::Stance;
-            let pusher = self.stance[..self.n_stance].iter().position(|&k| k == i).map(|k| &self.pushers[k]);
+            let slot = self.stance[..self.n_stance].iter().position(|&k| k == i);
             LimbSnapshot {
                 phase: s.phase,
                 paw: if stance { s.paw } else { target },
                 target,
                 touchdown: y.pos + rot.apply(g.touchdown),
                 load: if stance { loads[i] } else { 0.0 },
-                force: pusher.map_or(DVec2::ZERO, |p| self.limb_force(p, rot, y.pos).0),
-                lateral: pusher.map_or(DVec2::ZERO, |p| rot.0.perp() * p.lateral),
+                force: slot.map_or(DVec2::ZERO, |k| DVec2::new(forces.x[k], forces.y[k])),
+                lateral: slot.map_or(DVec2::ZERO, |k| rot.0.perp() * self.pushers.lateral(k)),
                 phase_time: self.t - s.since,
             }
         });

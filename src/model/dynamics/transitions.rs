@@ -3,7 +3,7 @@
 //! admissible or no swinging limb can restore it.
 
 use super::events::EV_BALANCE;
-use super::{Failure, FailureReason, Pusher, Simulation, LOAD_TOL, MIN_COM_HEIGHT_FRACTION};
+use super::{Failure, FailureReason, Simulation, LOAD_TOL, MIN_COM_HEIGHT_FRACTION};
 use crate::model::geometry::Limb;
 use crate::model::limbs::{longest_swinging, LimbEvent, Phase, Transition};
 use crate::model::support::{LoadMap, SupportLine};
@@ -45,12 +45,8 @@ impl Simulation {
         for k in 0..self.n_stance {
             let i = self.stance[k];
             let g = &self.geom.limbs[i];
-            self.pushers[k] = Pusher {
-                paw: self.limbs[i].paw,
-                target: g.target,
-                push_frame: g.push_frame.0,
-                lateral: if Limb::ALL[i].is_fore() { self.params.controls.lateral_force } else { 0.0 },
-            };
+            let lateral = if Limb::ALL[i].is_fore() { self.params.controls.lateral_force } else { 0.0 };
+            self.pushers.set(k, self.limbs[i].paw, g.target, g.push_frame, lateral);
         }
     }
 
