@@ -58,7 +58,8 @@ pub fn run(args: &RunArgs) -> Result<Outcome, UsageError> {
         Some(d) => default.scaled_to(d).map_err(|e| UsageError(e.to_string()))?,
         None => default,
     };
-    protocol::run(&args.params, &protocol).map_err(|e| UsageError(e.to_string()))
+    // The summary and its JSON read only the measures, not the footfall record.
+    protocol::run_keeping(&args.params, &protocol, protocol::Footfalls::Measured).map_err(|e| UsageError(e.to_string()))
 }
 
 fn num(x: Option<f64>, digits: usize) -> String {

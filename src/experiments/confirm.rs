@@ -10,9 +10,10 @@
 //!   that holds becomes the maximum, and this is repeated around the new maximum until the
 //!   maximum moves by less than `REFINE_TOLERANCE`.
 
+use crate::experiments::memo;
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, SweepSpec};
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::{self, Protocol};
+use crate::model::protocol::Protocol;
 use crate::model::strategy::Strategy;
 use serde::Serialize;
 
@@ -32,7 +33,7 @@ pub const MAX_AXIAL_SHIFT: f64 = 1.5;
 pub fn doubled(base: &Params, controls: &Controls) -> Result<Option<f64>, ParamError> {
     let p = Params { controls: *controls, ..*base };
     let proto = Protocol::for_params(&p);
-    Ok(protocol::run(&p, &proto.scaled_to(2.0 * proto.total())?)?.steady_curvature())
+    Ok(memo::outcome(&p, &proto.scaled_to(2.0 * proto.total())?)?.steady_curvature())
 }
 
 /// The doubled curvature of a steady cell if it holds: steady again with every phase doubled,

@@ -9,6 +9,7 @@ pub mod colour;
 pub mod confirm;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
+pub mod memo;
 pub mod panels;
 pub mod presets;
 pub mod scaling;

@@ -6,9 +6,10 @@
 //! them (the asymmetry is still zero), so a cell's result is bit for bit what `protocol::run`
 //! gives alone.
 
+use crate::experiments::memo;
 use crate::model::dynamics::FailureReason;
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::{self, Outcome};
+use crate::model::protocol::{Outcome, Protocol};
 pub use crate::model::strategy::Strategy;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -241,12 +242,17 @@ fn check_unit(name: &str, v: f64) -> Result<(), ParamError> {
     }
 }
 
-/// Run cells that share propulsion and axial shift, with one warm-up for all of them
-/// (`protocol::run_shared`), each under the default protocol.
+/// Run cells, each under the default protocol, through the process's memo (`memo`): cells
+/// that share propulsion and axial shift share one warm-up and one straight baseline, and a
+/// cell run before is not run again.
 pub fn run_group(base: &Params, cells: &[Cell]) -> Result<Vec<CellResult>, ParamError> {
-    let controls: Vec<Controls> = cells.iter().map(|c| c.controls).collect();
-    let outcomes = protocol::run_shared(base, &controls)?;
-    Ok(cells.iter().zip(&outcomes).map(|(c, o)| CellResult::new(*c, o)).collect())
+    cells
+        .iter()
+        .map(|c| {
+            let p = Params { controls: c.controls, ..*base };
+            Ok(CellResult::new(*c, &memo::outcome(&p, &Protocol::for_params(&p))?))
+        })
+        .collect()
 }
 
 /// Which cells belong to shard `k` of `n` (1-based): every n-th cell, so that each shard gets
@@ -357,7 +363,7 @@ pub fn to_csv(results: &[CellResult]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::protocol::Protocol;
+    use crate::model::protocol;
 
     fn spec(kind: Kind) -> SweepSpec {
         SweepSpec {

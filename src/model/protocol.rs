@@ -236,13 +236,89 @@ impl Outcome {
     }
 }
 
-/// Run the protocol at these parameters. With a turning asymmetry, the straight walk at the
-/// same propulsion and axial shift is finished from the same warm-up too: it is the baseline the
-/// turn is judged against (`Outcome::straight_baseline`).
+/// Which footfalls a run keeps in its outcome (and in memory while it runs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Footfalls {
+    /// Every touchdown and liftoff (for footfall diagrams).
+    #[default]
+    All,
+    /// Only those the outcome's measures read: the second half of the warm-up and the
+    /// measured window. A long run then holds little more than its window in memory.
+    Measured,
+    /// Only the measured window: all a straight baseline reads.
+    Window,
+}
+
+impl Footfalls {
+    fn keeps(self, t: f64, protocol: &Protocol) -> bool {
+        match self {
+            Footfalls::All => true,
+            Footfalls::Measured => t >= protocol.measure_start() || (t >= 0.5 * protocol.warmup && t <= protocol.warmup),
+            Footfalls::Window => t >= protocol.measure_start(),
+        }
+    }
+}
+
+/// Footfalls a run holds before it first drops those it does not keep.
+const FOOTFALLS_HELD: usize = 4096;
+
+/// Drops the footfalls a run does not keep each time its record has doubled, so that the work
+/// stays linear in the run's length.
+struct Pruner {
+    keep: Footfalls,
+    threshold: usize,
+}
+
+impl Pruner {
+    fn new(keep: Footfalls) -> Pruner {
+        Pruner { keep, threshold: FOOTFALLS_HELD }
+    }
+
+    fn prune(&mut self, sim: &mut Simulation, protocol: &Protocol) {
+        if self.keep != Footfalls::All && sim.events().len() > self.threshold {
+            sim.retain_events(|e| self.keep.keeps(e.t, protocol));
+            self.threshold = FOOTFALLS_HELD.max(2 * sim.events().len());
+        }
+    }
+}
+
+/// Run the protocol at these parameters, keeping every footfall. With a turning asymmetry, the
+/// straight walk at the same propulsion and axial shift is finished from the same warm-up too:
+/// it is the baseline the turn is judged against (`Outcome::straight_baseline`); natively it
+/// runs beside the turn on a second thread.
 pub fn run(params: &Params, protocol: &Protocol) -> Result<Outcome, ParamError> {
-    let warm = warm_up(params, protocol)?;
-    let baseline = (!params.controls.is_straight()).then(|| Baseline::of(&finish(warm.clone(), &straight(params), protocol, None), params));
-    Ok(finish(warm, params, protocol, baseline))
+    run_keeping(params, protocol, Footfalls::All)
+}
+
+/// [`run`], keeping the footfalls `keep` names. The measures are the same either way.
+pub fn run_keeping(params: &Params, protocol: &Protocol, keep: Footfalls) -> Result<Outcome, ParamError> {
+    let warm = warm_up_keeping(params, protocol, keep)?;
+    if params.controls.is_straight() {
+        return Ok(finish(warm, params, protocol, None, keep));
+    }
+    let straight_params = straight(params);
+    let mut straight_warm = warm.clone();
+    Pruner { keep: Footfalls::Window, threshold: 0 }.prune(&mut straight_warm.sim, protocol);
+    let (baseline, turn) = both(
+        || Baseline::of(&simulate(straight_warm, &straight_params, protocol, Footfalls::Window), params.controls.turn_sign(), protocol),
+        || simulate(warm, params, protocol, keep),
+    );
+    Ok(outcome(turn, params, protocol, Some(baseline)))
+}
+
+/// `a` and `b`, natively on two threads (a single run has nothing else to share the cores with).
+#[cfg(not(target_arch = "wasm32"))]
+fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    std::thread::scope(|scope| {
+        let a = scope.spawn(a);
+        let b = b();
+        (a.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)), b)
+    })
+}
+
+#[cfg(target_arch = "wasm32")]
+fn both<A, B>(a: impl FnOnce() -> A, b: impl FnOnce() -> B) -> (A, B) {
+    (a(), b())
 }
 
 /// Runs of the default protocol at several controls that share propulsion and axial shift, with
@@ -269,13 +345,13 @@ pub fn run_shared(base: &Params, controls: &[Controls]) -> Result<Vec<Outcome>, 
             None => warm[side].insert(warm_up(&p, &proto)?).clone(),
         };
         let o = if c.is_straight() {
-            finish(w, &p, &proto, None)
+            finish(w, &p, &proto, None, Footfalls::All)
         } else {
             let b = match baselines[side] {
                 Some(b) => b,
-                None => *baselines[side].insert(Baseline::of(&finish(w.clone(), &straight(&p), &proto, None), &p)),
+                None => *baselines[side].insert(Baseline::of(&simulate(w.clone(), &straight(&p), &proto, Footfalls::Window), c.turn_sign(), &proto)),
             };
-            finish(w, &p, &proto, Some(b))
+            finish(w, &p, &proto, Some(b), Footfalls::All)
         };
         out.push(o);
     }
@@ -283,25 +359,27 @@ pub fn run_shared(base: &Params, controls: &[Controls]) -> Result<Vec<Outcome>, 
 }
 
 /// The same parameters with no turning asymmetry: the straight walk a turn starts from.
-fn straight(p: &Params) -> Params {
+pub fn straight(p: &Params) -> Params {
     Params { controls: p.controls.with_asymmetry_gain(0.0), ..*p }
 }
 
 /// What a turn takes from its straight baseline: the straight walk's curvature, measured at the
 /// turn's reference limb, and whether it is a straight, locked walk (`metrics::straight_walk`).
-#[derive(Clone, Copy, Debug)]
-struct Baseline {
-    curvature: Option<f64>,
-    straight: bool,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Baseline {
+    pub curvature: Option<f64>,
+    pub straight: bool,
 }
 
 impl Baseline {
-    /// From the straight run's outcome, for a turn at `turn` (its reference limb).
-    fn of(o: &Outcome, turn: &Params) -> Baseline {
-        if o.failure.is_some() {
+    /// From the straight walk finished from a turn's warm-up (`sim`), for a turn of sign
+    /// `turn_sign` (its reference limb: LF for a left turn, RF for a right one).
+    pub fn of(sim: &Simulation, turn_sign: f64, protocol: &Protocol) -> Baseline {
+        if sim.failure().is_some() {
             return Baseline { curvature: None, straight: false };
         }
-        let window = measure_window(&o.footfalls, reference_limb(&turn.controls), o.protocol.measure_start(), o.protocol.total());
+        let reference = if turn_sign < 0.0 { Limb::RF } else { Limb::LF };
+        let window = measure_window(sim.events(), reference, protocol.measure_start(), protocol.total());
         Baseline {
             curvature: window.as_ref().and_then(|w| mean_and_spread(&w.curvatures)).map(|(k, _)| k),
             straight: window.is_some_and(|w| straight_walk(&w)),
@@ -327,6 +405,13 @@ pub struct WarmedUp {
     next_tick: u64,
 }
 
+impl WarmedUp {
+    /// The integration work of the warm-up.
+    pub fn stats(&self) -> Stats {
+        self.sim.stats()
+    }
+}
+
 fn ticks(protocol: &Protocol, tick: f64) -> u64 {
     (protocol.total() / tick).ceil() as u64
 }
@@ -335,20 +420,33 @@ fn tick_span(k: u64, protocol: &Protocol, tick: f64) -> (f64, f64) {
     (k as f64 * tick, ((k + 1) as f64 * tick).min(protocol.total()))
 }
 
-/// Straight walking through the warm-up.
+/// Straight walking through the warm-up, keeping every footfall.
 pub fn warm_up(params: &Params, protocol: &Protocol) -> Result<WarmedUp, ParamError> {
+    warm_up_keeping(params, protocol, Footfalls::All)
+}
+
+fn warm_up_keeping(params: &Params, protocol: &Protocol, keep: Footfalls) -> Result<WarmedUp, ParamError> {
+    warm_up_from(params, params.controls.turn_sign(), protocol, keep)
+}
+
+/// Straight walking through the warm-up at `params` (their turning asymmetry is not applied
+/// yet), from the starting stagger of a turn of sign `turn_sign` (< 0: the mirror image), keeping
+/// the footfalls `keep` names.
+pub fn warm_up_from(params: &Params, turn_sign: f64, protocol: &Protocol, keep: Footfalls) -> Result<WarmedUp, ParamError> {
     params.validate()?;
     protocol.validate()?;
     let start = Params { controls: params.controls.with_asymmetry_gain(0.0), ..*params };
-    let mut sim = Simulation::with_start(&start, params.controls.turn_sign())?;
+    let mut sim = Simulation::with_start(&start, turn_sign)?;
     let mut k = 0;
     let tick = control_period(&params.body);
+    let mut pruner = Pruner::new(keep);
     while k < ticks(protocol, tick) && sim.failure().is_none() {
         let (t0, t1) = tick_span(k, protocol, tick);
         if protocol.gain(0.5 * (t0 + t1)) != 0.0 {
             break;
         }
         sim.advance(t1 - sim.time());
+        pruner.prune(&mut sim, protocol);
         k += 1;
     }
     Ok(WarmedUp { sim, next_tick: k })
@@ -356,8 +454,14 @@ pub fn warm_up(params: &Params, protocol: &Protocol) -> Result<WarmedUp, ParamEr
 
 /// The rest of the protocol from a warm-up made for these parameters; `baseline` is the straight
 /// walk's verdict for a turn, None for a straight walk (its own baseline).
-fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option<Baseline>) -> Outcome {
+pub fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option<Baseline>, keep: Footfalls) -> Outcome {
+    outcome(simulate(warm, params, protocol, keep), params, protocol, baseline)
+}
+
+/// The simulation through the rest of the protocol from a warm-up made for these parameters.
+pub fn simulate(warm: WarmedUp, params: &Params, protocol: &Protocol, keep: Footfalls) -> Simulation {
     let WarmedUp { mut sim, next_tick } = warm;
+    let mut pruner = Pruner::new(keep);
     let full = params.controls;
     let mut gain = 0.0;
     // The ramp moves in ticks of CONTROL_PERIOD, whatever the integration step, so runs at
@@ -374,11 +478,13 @@ fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option
             sim.apply_controls(full.with_asymmetry_gain(g));
         }
         sim.advance(t1 - sim.time());
+        pruner.prune(&mut sim, protocol);
     }
-    outcome(&sim, params, protocol, baseline)
+    sim
 }
 
-fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol, baseline: Option<Baseline>) -> Outcome {
+/// What a simulation that ran the protocol measured; `baseline` as for [`finish`].
+pub fn outcome(mut sim: Simulation, params: &Params, protocol: &Protocol, baseline: Option<Baseline>) -> Outcome {
     let events = sim.events();
     let failure = sim.failure();
     let reference = reference_limb(&params.controls);
@@ -423,7 +529,7 @@ fn outcome(sim: &Simulation, params: &Params, protocol: &Protocol, baseline: Opt
         duration: sim.time(),
         protocol: *protocol,
         params: *params,
-        footfalls: events.to_vec(),
         stats: sim.stats(),
+        footfalls: sim.take_events(),
     }
 }

@@ -3,6 +3,7 @@
 //! each as CSV, and an index with captions that say what was run.
 
 use crate::experiments::confirm::{self, Confirmed};
+use crate::experiments::memo;
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
 use crate::model::geometry::Limb;
 use crate::model::limbs::Transition;
@@ -10,8 +11,10 @@ use crate::model::params::{Controls, Params};
 use crate::model::protocol::{self, Protocol};
 use crate::output::{write_atomic, Progress};
 use plotters::prelude::*;
+use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 pub use crate::experiments::panels::{PROPULSION, SPEED_PER_DYN};
@@ -367,21 +370,25 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         specs6.push(spec);
     }
     write("fig6_cells.csv", &raw6)?;
-    let mut maxima: Vec<Maximum> = Vec::new();
     // Each strategy's largest curvature in its own speed band, per axial shift (held), and in
-    // every band over all axial shifts (refined along the axial shift too).
-    let p6 = Progress::new("confirming Fig. 6 and 8 maxima");
+    // every band over all axial shifts (refined along the axial shift too), all confirmed at once.
+    let mut jobs: Vec<(&'static str, usize, (f64, f64), Option<f64>)> = Vec::new();
     for (i, s) in Strategy::ALL.iter().enumerate() {
         let own = BANDS.iter().find(|b| b.2 == *s).map_or((0.0, 40.0), |b| (b.0, b.1));
-        for (j, &a) in AXIAL_SHIFTS.iter().enumerate() {
-            maxima.extend(maximum("fig6", s.name().to_string(), &specs6[i], &fig6[i], own, Some(a))?);
-            p6.update(i * (AXIAL_SHIFTS.len() + BANDS.len()) + j + 1, 3 * (AXIAL_SHIFTS.len() + BANDS.len()));
-        }
-        for (j, (lo, hi, _)) in BANDS.iter().enumerate() {
-            maxima.extend(maximum("fig8", s.name().to_string(), &specs6[i], &fig6[i], (*lo, *hi), None)?);
-            p6.update(i * (AXIAL_SHIFTS.len() + BANDS.len()) + AXIAL_SHIFTS.len() + j + 1, 3 * (AXIAL_SHIFTS.len() + BANDS.len()));
-        }
+        jobs.extend(AXIAL_SHIFTS.iter().map(|&a| ("fig6", i, own, Some(a))));
+        jobs.extend(BANDS.iter().map(|&(lo, hi, _)| ("fig8", i, (lo, hi), None)));
     }
+    let p6 = Progress::new("confirming Fig. 6 and 8 maxima");
+    let done = AtomicUsize::new(0);
+    let found: Res<Vec<Option<Maximum>>> = jobs
+        .par_iter()
+        .map(|&(figure, i, band, axial)| {
+            let m = maximum(figure, Strategy::ALL[i].name().to_string(), &specs6[i], &fig6[i], band, axial);
+            p6.update(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
+            m
+        })
+        .collect();
+    let mut maxima: Vec<Maximum> = found?.into_iter().flatten().collect();
     let mut rows6 = Vec::new();
     let mut y6: f64 = 0.05;
     let mut series6: Vec<Vec<Series>> = Vec::new();
@@ -468,22 +475,30 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     write("fig9_cells.csv", &raw9)?;
     // Each pair's upper envelope at its peak, confirmed and refined (propulsion, t and s; the
     // axial shift held at the peak's).
+    // The envelope's peak (s = 0 and s = 1, each strategy alone, included), and the best
+    // mixture (0 < s < 1): whether the pair beats its singles.
+    let mixed = |c: &CellResult| c.cell.s.is_some_and(|s| s > 0.0 && s < 1.0);
     let p9 = Progress::new("confirming Fig. 9 maxima");
-    for (i, (spec, r)) in fig9.iter().enumerate() {
-        // The envelope's peak (s = 0 and s = 1, each strategy alone, included), and the best
-        // mixture (0 < s < 1): whether the pair beats its singles.
-        let mixed = |c: &CellResult| c.cell.s.is_some_and(|s| s > 0.0 && s < 1.0);
-        for (subject, only_mixed) in [(spec.kind.label(), false), (format!("{} mixed", spec.kind.label()), true)] {
+    let done = AtomicUsize::new(0);
+    let jobs: Vec<(usize, bool)> = (0..fig9.len()).flat_map(|i| [(i, false), (i, true)]).collect();
+    let found: Res<Vec<Option<Maximum>>> = jobs
+        .par_iter()
+        .map(|&(i, only_mixed)| {
+            let (spec, r) = &fig9[i];
+            let subject = if only_mixed { format!("{} mixed", spec.kind.label()) } else { spec.kind.label() };
             let (peak, _) = confirm::best_holding(&spec.base, r.iter().filter(|c| !only_mixed || mixed(c))).map_err(|er| er.to_string())?;
+            let mut out = None;
             if let Some((c, _)) = peak {
                 let a = c.cell.controls.axial_shift;
                 let keep = |c: &CellResult| c.cell.controls.axial_shift == a && (!only_mixed || mixed(c));
                 let m = confirm::refine(spec.kind, &spec.base, std::slice::from_ref(c), confirm::steps_of(spec, false), &keep).map_err(|er| er.to_string())?;
-                maxima.extend(m.map(|m| Maximum { figure: "fig9", subject, band: (0.0, 42.0), axial: Some(a), m }));
+                out = m.map(|m| Maximum { figure: "fig9", subject, band: (0.0, 42.0), axial: Some(a), m });
             }
-        }
-        p9.update(i + 1, fig9.len());
-    }
+            p9.update(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
+            Ok(out)
+        })
+        .collect();
+    maxima.extend(found?.into_iter().flatten());
     write("maxima.csv", &maxima_csv(&maxima))?;
     let mut rows9 = Vec::new();
     let mut y9: f64 = 0.05;
@@ -735,10 +750,16 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", ")
     );
     write("README.md", &index)?;
+    let work = memo::counts();
     Ok(format!(
-        "quadturn figures: wrote {} in {total:.1} s ({})",
+        "quadturn figures: wrote {} in {total:.1} s ({}); {} runs asked for, {} computed, {} warm-ups and {} straight walks shared, {:.1} M RK4 steps",
         out.display(),
-        timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", ")
+        timings.iter().map(|(n, t)| format!("{n} {t:.1} s")).collect::<Vec<_>>().join(", "),
+        work.asked,
+        work.computed,
+        work.warm_ups,
+        work.straights,
+        work.steps as f64 / 1e6
     ))
 }
 
