@@ -3,7 +3,8 @@
 #   ./build.sh          build the CLI (target/release/quadturn) and the web page (dist/)
 #   ./build.sh serve    build, then serve dist/ on 127.0.0.1 (PORT, default 8000)
 #   ./build.sh test     the whole test suite: native, Python, wasm (Node), and the page in headless Chromium
-#   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), sweeps, CLI
+#   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), sweeps, whole CLI
+#                       processes (30-s, 300-s and 100,000-s runs, figures with their CPU time)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -164,8 +165,7 @@ case "${1:-build}" in
         build_web
         node benches/wasm_speed.mjs dist target/bench/native_standard_run.json
         cargo bench --bench sweep
-        cargo build --release --bins
-        node benches/cli_speed.mjs target/release/quadturn
+        cargo bench --bench cli
         ;;
     *)
         echo "usage: ./build.sh [build|serve|test|bench]" >&2

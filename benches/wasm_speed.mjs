@@ -35,7 +35,10 @@ console.log(`wasm (Node ${process.versions.node}): standard run median ${(wasm *
 if (existsSync(nativeFile)) {
   const native = JSON.parse(readFileSync(nativeFile, 'utf8'));
   const same = native.curvature === outcome.curvature ? 'the same curvature bit for bit' : `curvature differs: native ${native.curvature}`;
-  console.log(`native: standard run median ${(native.median_s * 1e3).toFixed(3)} ms; wasm / native = ${(wasm / native.median_s).toFixed(2)} (${same})`);
+  // wasm runs the turn and its baseline one after the other on one thread; natively they run
+  // side by side, so the like-for-like native figure is its CPU time (both threads).
+  console.log(`native: standard run median ${(native.median_s * 1e3).toFixed(3)} ms wall, ${(native.cpu_s * 1e3).toFixed(3)} ms CPU; `
+    + `wasm / native CPU = ${(wasm / native.cpu_s).toFixed(2)}, wasm / native wall = ${(wasm / native.median_s).toFixed(2)} (${same})`);
 } else {
   console.log(`no native median at ${nativeFile}: run cargo bench --bench speed first`);
 }
