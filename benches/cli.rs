@@ -30,12 +30,7 @@ fn main() {
         );
     }
     let long = standard("100000");
-    println!(
-        "quadturn run --duration 100000 --json: peak resident memory {:.0} MB, {:.1} s wall, {:.1} s CPU",
-        long.max_rss as f64 / 1e6,
-        long.wall,
-        long.cpu
-    );
+    println!("quadturn run --duration 100000 --json: peak resident memory {:.0} MB, {:.1} s wall, {:.1} s CPU", long.max_rss as f64 / 1e6, long.wall, long.cpu);
     let dir = std::env::temp_dir().join(format!("quadturn-bench-figures-{}", std::process::id()));
     let figures = run_child(BIN, &["figures", "--out", dir.to_str().expect("a UTF-8 temporary path")]);
     let _ = std::fs::remove_dir_all(&dir);

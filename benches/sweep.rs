@@ -22,6 +22,7 @@ fn main() {
                 s: vec![],
                 axial_shift: vec![axial[i]],
                 base: Params::default(),
+                strides: Default::default(),
             };
             let (mut walls, mut cpus) = (Vec::new(), Vec::new());
             for _ in 0..5 {

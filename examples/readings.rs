@@ -86,6 +86,7 @@ fn spec_of(variant: Variant, s: Strategy, grid: usize) -> SweepSpec {
         s: vec![],
         axial_shift: linspace(0.0, 1.5, 16),
         base: Params { variant, ..Params::default() },
+        strides: Default::default(),
     }
 }
 

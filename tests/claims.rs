@@ -18,7 +18,7 @@ fn column(s: Strategy, propulsion: f64, axial_shift: f64, intensities: &[f64]) -
             Cell { index, controls: c, intensity: x, s: None }
         })
         .collect();
-    run_group(&Params::default(), &cells).unwrap()
+    run_group(&Params::default(), &Default::default(), &cells).unwrap()
 }
 
 fn steps(max: f64, n: usize) -> Vec<f64> {
@@ -89,7 +89,7 @@ fn bending_plus_lateral_force_does_not_beat_bending_alone_and_peaks_near_the_pap
             cells.push(Cell { index: cells.len(), controls, intensity: t, s: Some(s) });
         }
     }
-    let pair = run_group(&Params::default(), &cells).unwrap();
+    let pair = run_group(&Params::default(), &Default::default(), &cells).unwrap();
     let mixed = best(&pair);
     assert!(mixed > 0.2 && mixed < bending, "best mixture {mixed}, bending alone {bending}");
 }

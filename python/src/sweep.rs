@@ -168,7 +168,15 @@ pub fn run_sweep<'py>(
     let shard = given(shard).map(|x| self::shard(&x)).transpose()?;
     let base = params_from(options, Accept::AllButControls)?;
     base.validate()?;
-    let spec = SweepSpec { kind, propulsion, intensity, s: weights, axial_shift: axial, base: base.params };
+    let spec = SweepSpec {
+        kind,
+        propulsion,
+        intensity,
+        s: weights,
+        axial_shift: axial,
+        base: base.params,
+        strides: Default::default(),
+    };
     spec.validate().map_err(|e| base.error(e))?;
     let results = py.detach(|| sweep::run(&spec, shard, &|_, _| {})).map_err(|e| base.error(e))?;
     // The file `quadturn sweep` writes for this grid and shard: identity line, header, rows.

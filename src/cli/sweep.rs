@@ -6,6 +6,7 @@ use super::args::{apply_model_option, invalid, model_option, model_option_names,
 use crate::experiments::sweep::{self, Kind, Strategy, SweepSpec, RANGE_FORM};
 use crate::experiments::sweep_file;
 use crate::model::params::Params;
+use crate::model::protocol::Strides;
 use crate::output::{write_atomic, Progress};
 use std::path::{Path, PathBuf};
 
@@ -110,7 +111,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     let axial_shift = axial_text.split(',').map(|x| parse_number("axial-shift", x, "[0, 2] cm")).collect::<Result<Vec<f64>, _>>()?;
     let shard = get("shard").map(|t| parse_shard(&t)).transpose()?;
     let out = PathBuf::from(need("out", "a file path")?);
-    let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift, base };
+    let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift, base, strides: Strides::default() };
     spec.validate().map_err(|e| usage(e.to_string()))?;
     Ok(SweepArgs { spec, shard, out })
 }

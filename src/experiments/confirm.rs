@@ -13,7 +13,7 @@
 use crate::experiments::memo;
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, SweepSpec};
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::Protocol;
+use crate::model::protocol::{Protocol, Strides};
 use crate::model::strategy::Strategy;
 use serde::Serialize;
 
@@ -137,6 +137,7 @@ pub fn refine(
                 None => vec![a],
             },
             base: *base,
+            strides: Strides::default(),
         };
         let local = sweep::run(&spec, None, &|_, _| {})?;
         runs += local.len();
@@ -226,6 +227,7 @@ pub fn single_grid(s: Strategy, (lo, hi): (f64, f64), n: usize, m: usize, axial:
         s: vec![],
         axial_shift: axial.to_vec(),
         base,
+        strides: Strides::default(),
     }
 }
 

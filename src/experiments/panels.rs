@@ -7,6 +7,7 @@
 
 use crate::experiments::sweep::{linspace, Kind, SweepSpec};
 use crate::model::params::{spec, Body, ParamError, ParamId, Params};
+use crate::model::protocol::Strides;
 
 /// Propulsion range of the heatmaps (dyn): about 1 to 40 cm/s.
 pub const PROPULSION: (f64, f64) = (34.0, 1350.0);
@@ -34,7 +35,7 @@ pub fn panel(kind: Kind, n: usize, axial_shift: f64, s: Option<f64>, base: Param
     };
     // Table 1's 34-1350 dyn in body weights (the weight factor is exactly 1 for Table 1's body).
     let propulsion = linspace(PROPULSION.0 * weight, PROPULSION.1 * weight, n);
-    let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift: vec![axial_shift], base };
+    let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift: vec![axial_shift], base, strides: Strides::default() };
     spec.validate()?;
     Ok(spec)
 }

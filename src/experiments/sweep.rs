@@ -9,7 +9,7 @@
 use crate::experiments::memo;
 use crate::model::dynamics::FailureReason;
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::{Outcome, Protocol};
+use crate::model::protocol::{Outcome, Protocol, Strides};
 pub use crate::model::strategy::Strategy;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -78,6 +78,10 @@ pub struct SweepSpec {
     pub axial_shift: Vec<f64>,
     /// Body, variant and numerics of every cell (controls other than the swept ones stay 0).
     pub base: Params,
+    /// The protocol's phase lengths of every cell (left out of the file's fingerprint when they
+    /// are the default, so that such a sweep is the one it always was).
+    #[serde(default, skip_serializing_if = "Strides::is_default")]
+    pub strides: Strides,
 }
 
 /// One cell of a sweep.
@@ -215,6 +219,7 @@ impl SweepSpec {
 
     /// Check every cell's parameters before running any.
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.strides.validate()?;
         if let Some((p, q)) = self.kind.two() {
             if p == q {
                 let name = if matches!(self.kind, Kind::Opposed(..)) { "opposed" } else { "pair" };
@@ -242,15 +247,16 @@ fn check_unit(name: &str, v: f64) -> Result<(), ParamError> {
     }
 }
 
-/// Run cells, each under the default protocol, through the process's memo (`memo`): cells
-/// that share propulsion and axial shift share one warm-up and one straight baseline, and a
-/// cell run before is not run again.
-pub fn run_group(base: &Params, cells: &[Cell]) -> Result<Vec<CellResult>, ParamError> {
+/// Run cells, each under the protocol of `strides`, through the process's memo (`memo`):
+/// cells that share propulsion and axial shift share one warm-up and one straight baseline, and
+/// a cell run before is not run again.
+pub fn run_group(base: &Params, strides: &Strides, cells: &[Cell]) -> Result<Vec<CellResult>, ParamError> {
+    strides.validate()?;
     cells
         .iter()
         .map(|c| {
             let p = Params { controls: c.controls, ..*base };
-            Ok(CellResult::new(*c, &memo::outcome(&p, &Protocol::for_params(&p))?))
+            Ok(CellResult::new(*c, &memo::outcome(&p, &Protocol::in_strides(&p, strides))?))
         })
         .collect()
 }
@@ -287,7 +293,7 @@ pub fn run(spec: &SweepSpec, shard: Option<(usize, usize)>, progress: &(dyn Fn(u
     let results: Result<Vec<Vec<CellResult>>, ParamError> = chunks
         .par_iter()
         .map(|g| {
-            let r = run_group(&spec.base, g);
+            let r = run_group(&spec.base, &spec.strides, g);
             progress(done.fetch_add(g.len(), Ordering::Relaxed) + g.len(), total);
             r
         })
@@ -373,6 +379,7 @@ mod tests {
             s: vec![0.0, 0.5, 1.0],
             axial_shift: vec![1.0],
             base: Params::default(),
+            strides: Strides::default(),
         }
     }
 
@@ -402,7 +409,7 @@ mod tests {
     fn a_group_gives_what_each_run_gives_alone() {
         let s = SweepSpec { intensity: vec![0.0, 100.0, 200.0], ..spec(Kind::Single(Strategy::LateralForce)) };
         let cells: Vec<Cell> = s.cells().into_iter().filter(|c| c.controls.propulsion == 330.0).collect();
-        let group = run_group(&s.base, &cells).unwrap();
+        let group = run_group(&s.base, &s.strides, &cells).unwrap();
         for (c, r) in cells.iter().zip(&group) {
             let alone = {
                 let p = Params { controls: c.controls, ..s.base };
@@ -453,7 +460,7 @@ mod tests {
             ..spec(Kind::Opposed(Strategy::LateralForce, Strategy::LateralShift))
         };
         let cells = s.cells();
-        let group = run_group(&s.base, &cells).unwrap();
+        let group = run_group(&s.base, &s.strides, &cells).unwrap();
         for (c, r) in cells.iter().zip(&group) {
             let p = Params { controls: c.controls, ..s.base };
             let alone = protocol::run(&p, &Protocol::for_params(&p)).unwrap();

@@ -113,6 +113,11 @@ impl LimbGeometry {
     }
 }
 
+fn explore_fraction() -> f64 {
+    static F: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
+    *F.get_or_init(|| std::env::var("QT_PUSH_FRACTION").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0))
+}
+
 /// The geometry of all four limbs.
 #[derive(Clone, Copy, Debug)]
 pub struct Geometry {
@@ -144,7 +149,7 @@ impl Geometry {
                 touchdown: apex + segment.apply(local + shift),
                 lateral_touchdown: apex + segment.apply(local + DVec2::new(0.0, shift.y)),
                 segment,
-                push_frame: if push_bent { segment } else { Rot::IDENTITY },
+                push_frame: if push_bent { Rot::new(explore_fraction() * if limb.is_fore() { half_bend } else { -half_bend }) } else { Rot::IDENTITY },
                 max_displacement: d,
             }
         });

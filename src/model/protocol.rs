@@ -34,25 +34,82 @@ pub fn control_period(body: &Body) -> f64 {
     CONTROL_PERIOD * ((body.length / body.gravity) / (table.length / table.gravity)).sqrt()
 }
 
-/// Default phase lengths in strides.
-const WARMUP_STRIDES: f64 = 8.0;
-const RAMP_STRIDES: f64 = 6.0;
-const SETTLE_STRIDES: f64 = 4.0;
-const MEASURE_STRIDES: f64 = 8.0;
+/// The protocol's phase lengths in strides of the model's straight-walking stride period
+/// (`estimated_stride_period`). The default is 8, 6, 4 and 8; a confirmation lengthens the
+/// settle phase (`confirm`), and `quadturn run` and `sweep` take each as an option.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Strides {
+    /// Straight walking with the axial shift on and no turning asymmetry.
+    pub warmup: f64,
+    /// The asymmetry ramped in.
+    pub ramp: f64,
+    /// Full asymmetry, not yet measured.
+    pub settle: f64,
+    /// Full asymmetry, measured.
+    pub measure: f64,
+}
+
+impl Default for Strides {
+    fn default() -> Self {
+        Strides { warmup: 8.0, ramp: 6.0, settle: 4.0, measure: 8.0 }
+    }
+}
+
+/// Largest length of one phase, in strides.
+pub const MAX_STRIDES: f64 = 10_000.0;
+
+impl Strides {
+    pub fn is_default(&self) -> bool {
+        *self == Strides::default()
+    }
+
+    pub fn total(&self) -> f64 {
+        self.warmup + self.ramp + self.settle + self.measure
+    }
+
+    /// The same phases with the settle phase `factor` times as long (the ramp, and so its rate,
+    /// unchanged).
+    pub fn with_settle_times(&self, factor: f64) -> Strides {
+        Strides { settle: self.settle * factor, ..*self }
+    }
+
+    /// Each phase a number of strides in [0, MAX_STRIDES]; the measured window at least 3 (a
+    /// locked gait needs 3 strides of every limb in it).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, v, lo) in [
+            ("warmup-strides", self.warmup, 0.0),
+            ("ramp-strides", self.ramp, 0.0),
+            ("settle-strides", self.settle, 0.0),
+            ("measure-strides", self.measure, 3.0),
+        ] {
+            if !(v.is_finite() && (lo..=MAX_STRIDES).contains(&v)) {
+                return Err(ParamError::new(name, v, format!("[{lo}, {MAX_STRIDES}] strides")));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Strides in the default protocol, and their split, for the CLI's help.
-pub const DEFAULT_STRIDES: f64 = WARMUP_STRIDES + RAMP_STRIDES + SETTLE_STRIDES + MEASURE_STRIDES;
+pub const DEFAULT_STRIDES: f64 = 26.0;
 pub const STRIDES_TEXT: &str = "8, 6, 4, 8";
 
 impl Protocol {
     /// Phases long enough for the gait at these parameters, from the stride period the model
     /// shows in straight walking: about 230 (D - a) / (5 cm) / F0 seconds (docs/MODEL.md).
     pub fn for_params(p: &Params) -> Protocol {
+        Protocol::in_strides(p, &Strides::default())
+    }
+
+    /// Phases of `strides` strides each at these parameters.
+    pub fn in_strides(p: &Params, strides: &Strides) -> Protocol {
         let stride = estimated_stride_period(p);
         Protocol {
-            warmup: WARMUP_STRIDES * stride,
-            ramp: RAMP_STRIDES * stride,
-            settle: SETTLE_STRIDES * stride,
-            measure: MEASURE_STRIDES * stride,
+            warmup: strides.warmup * stride,
+            ramp: strides.ramp * stride,
+            settle: strides.settle * stride,
+            measure: strides.measure * stride,
         }
     }
 

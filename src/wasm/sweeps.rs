@@ -130,7 +130,7 @@ pub fn panel_column(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] reque
         return Err(js_err(ParamError::new("col", col as f64, format!("[0, {}]", spec.propulsion.len() - 1))));
     }
     let cells: Vec<Cell> = spec.cells()[col * n..(col + 1) * n].to_vec();
-    let results = run_group(&spec.base, &cells).map_err(js_err)?;
+    let results = run_group(&spec.base, &spec.strides, &cells).map_err(js_err)?;
     let out: Vec<ColumnResult> = results.iter().map(|r| ColumnResult { result: r, row: csv_row(r) }).collect();
     to_js(&out)
 }

@@ -8,7 +8,7 @@ use crate::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, Swee
 use crate::model::geometry::Limb;
 use crate::model::limbs::Transition;
 use crate::model::params::{Controls, Params};
-use crate::model::protocol::{self, Protocol};
+use crate::model::protocol::{self, Protocol, Strides};
 use crate::output::{write_atomic, Progress};
 use plotters::prelude::*;
 use rayon::prelude::*;
@@ -51,6 +51,7 @@ fn single(s: Strategy, n: usize, axial: &[f64]) -> SweepSpec {
         s: vec![],
         axial_shift: axial.to_vec(),
         base: Params::default(),
+        strides: Strides::default(),
     }
 }
 
@@ -465,6 +466,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
             s: weights.clone(),
             axial_shift: pair_axial.to_vec(),
             base: Params::default(),
+            strides: Strides::default(),
         };
         let r = run(&spec, &format!("Fig. 9 {}", spec.kind.label()))?;
         for c in &r {
@@ -689,6 +691,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         s: linspace(0.0, 1.0, half + 1),
         axial_shift: vec![OPPOSED_AXIAL],
         base: Params::default(),
+        strides: Strides::default(),
     };
     let opposed = run(&spec, &format!("Antagonistic {}", spec.kind.label()))?;
     write("antagonistic.csv", &sweep::to_csv(&opposed))?;

@@ -18,6 +18,7 @@ use crate::experiments::scaling::{froude, speed_at_froude, Rule};
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, SweepSpec};
 use crate::experiments::sweep_file;
 use crate::model::params::{Body, Params};
+use crate::model::protocol::Strides;
 use crate::output::{write_atomic, Progress};
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -72,6 +73,7 @@ pub fn sweeps(rule: &Rule, mass: f64, grid: usize) -> Result<Vec<(String, SweepS
                 s: vec![],
                 axial_shift: axial.clone(),
                 base,
+                strides: Strides::default(),
             },
             _ => SweepSpec {
                 kind: k,
@@ -80,6 +82,7 @@ pub fn sweeps(rule: &Rule, mass: f64, grid: usize) -> Result<Vec<(String, SweepS
                 s: PAIR_S.to_vec(),
                 axial_shift: vec![in_d(MOUSE_PAIR_AXIAL)],
                 base,
+                strides: Strides::default(),
             },
         };
         spec.validate().map_err(|e| format!("{kind} at {mass} g: {e}"))?;
