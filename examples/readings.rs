@@ -99,14 +99,14 @@ fn in_band(c: &CellResult, lo: f64, hi: f64) -> bool {
 }
 
 fn turning(variant: Variant, grid: usize) {
-    let base = Params { variant, ..Params::default() };
+    let setup = confirm::Setup { base: Params { variant, ..Params::default() }, strides: Default::default() };
     let sets: Vec<Vec<CellResult>> = Strategy::ALL.iter().map(|&s| sweep_of(variant, s, grid)).collect();
     // Largest steady curvature per 2 cm/s bin, each confirmed with the protocol doubled.
     let per_bin: Vec<Vec<f64>> = sets
         .iter()
         .map(|c| {
             let mut v = vec![0.0; 25];
-            for p in confirm::envelope(&base, &c.iter().collect::<Vec<_>>(), BIN).expect("valid runs") {
+            for p in confirm::envelope(&setup, &c.iter().collect::<Vec<_>>(), BIN).expect("valid runs") {
                 let b = (p.speed / BIN).floor() as usize;
                 if b < v.len() {
                     v[b] = p.curvature;
@@ -134,7 +134,7 @@ fn turning(variant: Variant, grid: usize) {
             .enumerate()
             .map(|(i, &s)| {
                 let steps = steps_of(&spec_of(variant, s, grid), true);
-                match refine(Kind::Single(s), &base, &sets[i], steps, &|c| in_band(c, lo, hi)).expect("valid runs") {
+                match refine(Kind::Single(s), &setup, &sets[i], steps, &|c| in_band(c, lo, hi)).expect("valid runs") {
                     Some(m) => {
                         let c = &m.best.cell.controls;
                         format!(
@@ -178,7 +178,7 @@ fn turning(variant: Variant, grid: usize) {
         let by_a: Vec<(f64, f64)> = linspace(0.0, 1.5, 16)
             .into_iter()
             .map(|a| {
-                let (found, _) = best_holding(&base, sets[i].iter().filter(|c| c.cell.controls.axial_shift == a && in_band(c, *lo, *hi))).expect("valid runs");
+                let (found, _) = best_holding(&setup, sets[i].iter().filter(|c| c.cell.controls.axial_shift == a && in_band(c, *lo, *hi))).expect("valid runs");
                 (a, found.map_or(0.0, |(c, _)| c.steady_curvature().unwrap_or(0.0)))
             })
             .collect();
@@ -224,9 +224,9 @@ fn main() {
     ] {
         let variant = Variant { bending_frame: bf, bending_com: bc, ..default };
         let cells = sweep_of(variant, Strategy::Bending, grid);
-        let base = Params { variant, ..Params::default() };
-        let (all, _) = best_holding(&base, cells.iter()).expect("valid runs");
-        let (low, _) = best_holding(&base, cells.iter().filter(|c| in_band(c, 0.0, 5.0))).expect("valid runs");
+        let setup = confirm::Setup { base: Params { variant, ..Params::default() }, strides: Default::default() };
+        let (all, _) = best_holding(&setup, cells.iter()).expect("valid runs");
+        let (low, _) = best_holding(&setup, cells.iter().filter(|c| in_band(c, 0.0, 5.0))).expect("valid runs");
         let k = |x: Option<(&CellResult, f64)>| x.map_or(0.0, |(c, _)| c.steady_curvature().unwrap_or(0.0));
         let right = cells.iter().filter_map(|c| c.steady_curvature()).fold(0.0, f64::min);
         println!("  {bf:?} frame, COM {bc:?}: largest left turn {:.3} /cm ({:.3} below 5 cm/s); most negative steady curvature {right:.3} /cm", k(all), k(low));

@@ -1,14 +1,14 @@
-//! Confirmed maxima. A largest curvature read off a sweep can be a transient that a longer run
-//! would not keep, or an accident of the grid: a step of propulsion or intensity beside it may
-//! turn much sharper. So a maximum is quoted only if
+//! Confirmed curvatures. A largest curvature read off a sweep can be a transient that a longer
+//! run would not keep, or an accident of the grid: a step of propulsion or intensity beside it
+//! may turn much sharper. So a curvature is quoted only if
 //!
-//! - its cell is a steady turn again with every protocol phase doubled, with a curvature within
-//!   `DOUBLED_TOLERANCE` of the sweep's (`holds`); where the best cell does not hold, the next
-//!   best is tried;
-//! - it has been refined (`refine`): a local grid 3 times finer than the sweep's, one sweep step
-//!   either side of the maximum on every axis the sweep varies, is run around it, its best cell
-//!   that holds becomes the maximum, and this is repeated around the new maximum until the
-//!   maximum moves by less than `REFINE_TOLERANCE`.
+//! - its cell is a steady turn again with the settle phase `SETTLE_FACTOR` times as long (the
+//!   ramp, so its rate, unchanged), with a curvature within `HOLD_TOLERANCE` of the sweep's
+//!   (`holds`); where the best cell does not hold, the next best is tried;
+//! - a maximum has also been refined (`refine`): first on a local grid `REFINE_FACTOR` times
+//!   finer than the sweep's, one sweep step either side on every axis the sweep varies; then on a
+//!   stencil at +-`NEIGHBOURHOOD` of the maximum's value on every swept axis, moving to a
+//!   neighbour that holds and turns more than `IMPROVEMENT` more sharply, until none does.
 
 use crate::experiments::memo;
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, SweepSpec};
@@ -17,42 +17,64 @@ use crate::model::protocol::{Protocol, Strides};
 use crate::model::strategy::Strategy;
 use serde::Serialize;
 
-/// Largest relative change of the curvature when every protocol phase is doubled.
-pub const DOUBLED_TOLERANCE: f64 = 0.05;
-/// A refinement stops when the maximum moves by less than this, relative.
-pub const REFINE_TOLERANCE: f64 = 0.05;
-/// Finer grids: the local grid's spacing is the sweep's over this.
+/// The confirming run's settle phase, in multiples of the sweep's.
+pub const SETTLE_FACTOR: f64 = 10.0;
+/// Largest relative change of the curvature with the long settle.
+pub const HOLD_TOLERANCE: f64 = 0.02;
+/// The first local grid's spacing is the sweep's over this.
 pub const REFINE_FACTOR: f64 = 3.0;
-/// Refinement rounds at most.
-pub const MAX_ROUNDS: usize = 6;
-/// The largest axial shift a refinement may reach (cm): the figures' range.
-pub const MAX_AXIAL_SHIFT: f64 = 1.5;
+/// The refined maximum's neighbours: this fraction of its value either side on every swept axis.
+pub const NEIGHBOURHOOD: f64 = 0.07;
+/// A neighbour replaces the maximum only if it turns more sharply than this, relative.
+pub const IMPROVEMENT: f64 = 0.02;
+/// Stencil rounds at most.
+pub const MAX_ROUNDS: usize = 12;
+/// The largest axial shift a refinement may reach (cm): the sweeps' range.
+pub const MAX_AXIAL_SHIFT: f64 = 1.8;
 
-/// The steady curvature of these controls with every protocol phase doubled; None if that run is
-/// not a steady turn.
-pub fn doubled(base: &Params, controls: &Controls) -> Result<Option<f64>, ParamError> {
-    let p = Params { controls: *controls, ..*base };
-    let proto = Protocol::for_params(&p);
-    Ok(memo::outcome(&p, &proto.scaled_to(2.0 * proto.total())?)?.steady_curvature())
+/// What cells are run with: the body, readings and step, and the protocol's phases.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Setup {
+    pub base: Params,
+    pub strides: Strides,
 }
 
-/// The doubled curvature of a steady cell if it holds: steady again with every phase doubled,
-/// within `DOUBLED_TOLERANCE` of its own curvature.
-pub fn holds(base: &Params, cell: &CellResult) -> Result<Option<f64>, ParamError> {
+impl Setup {
+    pub fn of(spec: &SweepSpec) -> Setup {
+        Setup { base: spec.base, strides: spec.strides }
+    }
+
+    /// The confirming protocol for parameters `p`: the phases with the settle `SETTLE_FACTOR`
+    /// times as long.
+    pub fn confirming(&self, p: &Params) -> Protocol {
+        Protocol::in_strides(p, &self.strides.with_settle_times(SETTLE_FACTOR))
+    }
+}
+
+/// The steady curvature of these controls with the long settle; None if that run is not a
+/// steady turn.
+pub fn settled(setup: &Setup, controls: &Controls) -> Result<Option<f64>, ParamError> {
+    let p = Params { controls: *controls, ..setup.base };
+    Ok(memo::outcome(&p, &setup.confirming(&p))?.steady_curvature())
+}
+
+/// The long-settle curvature of a steady cell if it holds: steady again with the long settle,
+/// within `HOLD_TOLERANCE` of its own curvature.
+pub fn holds(setup: &Setup, cell: &CellResult) -> Result<Option<f64>, ParamError> {
     let Some(k) = cell.steady_curvature() else { return Ok(None) };
-    Ok(doubled(base, &cell.cell.controls)?.filter(|k2| (k2 - k).abs() <= DOUBLED_TOLERANCE * k.abs()))
+    Ok(settled(setup, &cell.cell.controls)?.filter(|k2| (k2 - k).abs() <= HOLD_TOLERANCE * k.abs()))
 }
 
-/// A cell that holds, with its doubled curvature (1/cm).
+/// A cell that holds, with its long-settle curvature (1/cm).
 pub type Held<'a> = (&'a CellResult, f64);
 
-/// The cell of largest steady left-turn curvature that holds, with its doubled curvature, and
-/// the number of doubled runs it took.
-pub fn best_holding<'a>(base: &Params, cells: impl Iterator<Item = &'a CellResult>) -> Result<(Option<Held<'a>>, usize), ParamError> {
+/// The cell of largest steady left-turn curvature that holds, with its long-settle curvature,
+/// and the number of confirming runs it took.
+pub fn best_holding<'a>(setup: &Setup, cells: impl Iterator<Item = &'a CellResult>) -> Result<(Option<Held<'a>>, usize), ParamError> {
     let mut ranked: Vec<(&CellResult, f64)> = cells.filter_map(|c| Some((c, c.steady_curvature()?))).filter(|(_, k)| *k > 0.0).collect();
     ranked.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cell.index.cmp(&b.0.cell.index)));
     for (n, (c, _)) in ranked.iter().enumerate() {
-        if let Some(k2) = holds(base, c)? {
+        if let Some(k2) = holds(setup, c)? {
             return Ok((Some((*c, k2)), n + 1));
         }
     }
@@ -68,24 +90,24 @@ pub struct Steps {
     pub intensity: f64,
     /// Axial shift (cm), if the maximum is over several.
     pub axial_shift: Option<f64>,
-    /// Relative weight s (pairs).
+    /// Relative weight s (pairs), if the maximum is over several.
     pub s: Option<f64>,
 }
 
 /// A maximum: where the sweep put it, and where refinement took it.
 #[derive(Clone, Debug, Serialize)]
 pub struct Confirmed {
-    /// The sweep's best cell that holds, and its doubled curvature.
+    /// The sweep's best cell that holds, and its long-settle curvature.
     pub grid: CellResult,
-    pub grid_doubled: f64,
-    /// The refined maximum, and its doubled curvature.
+    pub grid_settled: f64,
+    /// The refined maximum, and its long-settle curvature.
     pub best: CellResult,
-    pub best_doubled: f64,
-    /// Refinement rounds run, and whether the last moved the maximum by less than
-    /// `REFINE_TOLERANCE`.
+    pub best_settled: f64,
+    /// Rounds run (the finer grid and the stencils), and whether the last stencil found no
+    /// neighbour that holds and turns more than `IMPROVEMENT` more sharply.
     pub rounds: usize,
     pub converged: bool,
-    /// Runs spent (refinement grids and doubled runs).
+    /// Runs spent (local grids and confirming runs).
     pub runs: usize,
 }
 
@@ -93,6 +115,13 @@ pub struct Confirmed {
 fn around(x: f64, step: f64, lo: f64, hi: f64) -> Vec<f64> {
     let n = REFINE_FACTOR as i32;
     let mut v: Vec<f64> = (-n..=n).map(|j| if j == 0 { x } else { x + step * j as f64 / REFINE_FACTOR }).filter(|v| *v >= lo && *v <= hi).collect();
+    v.dedup();
+    v
+}
+
+/// `x` and its neighbours at +-`NEIGHBOURHOOD` of its value, inside [lo, hi] (only `x` at 0).
+fn stencil(x: f64, lo: f64, hi: f64) -> Vec<f64> {
+    let mut v: Vec<f64> = [x * (1.0 - NEIGHBOURHOOD), x, x * (1.0 + NEIGHBOURHOOD)].into_iter().filter(|v| *v >= lo && *v <= hi).collect();
     v.dedup();
     v
 }
@@ -105,53 +134,56 @@ fn intensity_max(kind: &Kind) -> f64 {
     }
 }
 
-/// Confirm and refine the maximum of `cells` (a sweep of `kind` over `base`, with spacing
+/// A local sweep around `c` with `values(x, step, lo, hi)` on every axis that `steps` varies.
+fn local(kind: Kind, setup: &Setup, c: &CellResult, steps: Steps, values: &dyn Fn(f64, f64, f64, f64) -> Vec<f64>) -> SweepSpec {
+    let propulsion = crate::model::params::spec(crate::model::params::ParamId::Propulsion);
+    let controls = &c.cell.controls;
+    SweepSpec {
+        kind,
+        propulsion: values(controls.propulsion, steps.propulsion, propulsion.min, propulsion.max),
+        intensity: values(c.cell.intensity, steps.intensity, 0.0, intensity_max(&kind)),
+        s: match (steps.s, c.cell.s) {
+            (Some(ds), Some(s)) => values(s, ds, 0.0, 1.0),
+            (_, s) => s.into_iter().collect(),
+        },
+        axial_shift: match steps.axial_shift {
+            Some(da) => values(controls.axial_shift, da, 0.0, MAX_AXIAL_SHIFT),
+            None => vec![controls.axial_shift],
+        },
+        base: setup.base,
+        strides: setup.strides,
+    }
+}
+
+/// Confirm and refine the maximum of `cells` (a sweep of `kind` run with `setup`, with spacing
 /// `steps`) among the cells `keep` admits; the refined cells must pass `keep` too (a speed band,
 /// say). None if no cell holds.
-pub fn refine(
-    kind: Kind,
-    base: &Params,
-    cells: &[CellResult],
-    steps: Steps,
-    keep: &(dyn Fn(&CellResult) -> bool + Sync),
-) -> Result<Option<Confirmed>, ParamError> {
-    let (start, mut runs) = best_holding(base, cells.iter().filter(|c| keep(c)))?;
-    let Some((grid, grid_doubled)) = start else { return Ok(None) };
-    let (mut best, mut best_doubled) = (grid.clone(), grid_doubled);
+pub fn refine(kind: Kind, setup: &Setup, cells: &[CellResult], steps: Steps, keep: &(dyn Fn(&CellResult) -> bool + Sync)) -> Result<Option<Confirmed>, ParamError> {
+    let (start, mut runs) = best_holding(setup, cells.iter().filter(|c| keep(c)))?;
+    let Some((grid, grid_settled)) = start else { return Ok(None) };
+    let (mut best, mut best_settled) = (grid.clone(), grid_settled);
     let (mut rounds, mut converged) = (0, false);
-    let propulsion = crate::model::params::spec(crate::model::params::ParamId::Propulsion);
-    while rounds < MAX_ROUNDS && !converged {
+    // Round 0: the finer grid, one sweep step either side; then the stencils, until no
+    // neighbour within NEIGHBOURHOOD holds and turns more than IMPROVEMENT more sharply.
+    while rounds <= MAX_ROUNDS && !converged {
+        let first = rounds == 0;
         rounds += 1;
-        let c = &best.cell;
-        let (a, f0) = (c.controls.axial_shift, c.controls.propulsion);
-        let spec = SweepSpec {
-            kind,
-            propulsion: around(f0, steps.propulsion, propulsion.min, propulsion.max),
-            intensity: around(c.intensity, steps.intensity, 0.0, intensity_max(&kind)),
-            s: match (steps.s, c.s) {
-                (Some(ds), Some(s)) => around(s, ds, 0.0, 1.0),
-                (_, s) => s.into_iter().collect(),
-            },
-            axial_shift: match steps.axial_shift {
-                Some(da) => around(a, da, 0.0, MAX_AXIAL_SHIFT),
-                None => vec![a],
-            },
-            base: *base,
-            strides: Strides::default(),
-        };
-        let local = sweep::run(&spec, None, &|_, _| {})?;
-        runs += local.len();
-        let (found, tried) = best_holding(base, local.iter().filter(|c| keep(c)))?;
+        let grid = if first { local(kind, setup, &best, steps, &around) } else { local(kind, setup, &best, steps, &|x, _, lo, hi| stencil(x, lo, hi)) };
+        let found = sweep::run(&grid, None, &|_, _| {})?;
+        runs += found.len();
+        let k = best.steady_curvature().unwrap_or(0.0);
+        let better = |c: &&CellResult| keep(c) && c.steady_curvature().is_some_and(|kc| kc > (1.0 + IMPROVEMENT) * k);
+        let (next, tried) = best_holding(setup, found.iter().filter(better))?;
         runs += tried;
-        let Some((cell, k2)) = found else { break };
-        let (old, new) = (best.steady_curvature().unwrap_or(0.0), cell.steady_curvature().unwrap_or(0.0));
-        converged = (new - old).abs() < REFINE_TOLERANCE * old.abs();
-        if new > old {
-            best = cell.clone();
-            best_doubled = k2;
+        match next {
+            Some((cell, k2)) => {
+                best = cell.clone();
+                best_settled = k2;
+            }
+            None => converged = !first,
         }
     }
-    Ok(Some(Confirmed { grid: grid.clone(), grid_doubled, best, best_doubled, rounds, converged, runs }))
+    Ok(Some(Confirmed { grid: grid.clone(), grid_settled, best, best_settled, rounds, converged, runs }))
 }
 
 /// A point of a confirmed envelope: the best cell of one speed bin that holds.
@@ -165,8 +197,8 @@ pub struct EnvelopePoint<'a> {
 }
 
 /// Largest steady left-turn curvature per bin of measured speed (`width` cm/s), each the best
-/// cell of its bin that holds with the protocol doubled (bins run in parallel).
-pub fn envelope<'a>(base: &Params, cells: &[&'a CellResult], width: f64) -> Result<Vec<EnvelopePoint<'a>>, ParamError> {
+/// cell of its bin that holds with the long settle (bins run in parallel).
+pub fn envelope<'a>(setup: &Setup, cells: &[&'a CellResult], width: f64) -> Result<Vec<EnvelopePoint<'a>>, ParamError> {
     use rayon::prelude::*;
     let mut bins: Vec<Vec<&CellResult>> = Vec::new();
     for c in cells {
@@ -185,7 +217,7 @@ pub fn envelope<'a>(base: &Params, cells: &[&'a CellResult], width: f64) -> Resu
         .par_iter()
         .enumerate()
         .map(|(b, members)| {
-            let (found, _) = best_holding(base, members.iter().copied())?;
+            let (found, _) = best_holding(setup, members.iter().copied())?;
             Ok(found.map(|(cell, _)| EnvelopePoint { speed: (b as f64 + 0.5) * width, curvature: cell.steady_curvature().unwrap_or(0.0), cell }))
         })
         .collect();
@@ -234,30 +266,88 @@ pub fn single_grid(s: Strategy, (lo, hi): (f64, f64), n: usize, m: usize, axial:
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::protocol;
 
     #[test]
-    fn a_local_grid_is_three_times_finer_and_stays_in_range() {
+    fn local_grids_are_three_times_finer_and_stencils_seven_percent_wide_inside_the_range() {
         let v = around(0.3, 0.3, 0.0, 1.0);
         assert_eq!(v.len(), 7);
         assert!((v[1] - v[0] - 0.1).abs() < 1e-12 && v[3] == 0.3);
         let edge = around(0.0, 0.3, 0.0, 1.0);
         assert_eq!(edge.len(), 4, "{edge:?}");
         assert!(edge.iter().zip([0.0, 0.1, 0.2, 0.3]).all(|(a, b)| (a - b).abs() < 1e-12), "{edge:?}");
+        let close = |a: Vec<f64>, b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+        assert!(close(stencil(100.0, 0.0, 500.0), &[93.0, 100.0, 107.0]));
+        assert!(close(stencil(1.0, 0.0, 1.0), &[0.93, 1.0]));
+        assert_eq!(stencil(0.0, 0.0, 1.0), vec![0.0]);
         assert_eq!(spacing(&[3.0, 1.0, 2.0, 2.0]), 1.0);
     }
 
     #[test]
-    fn a_refined_maximum_holds_with_the_protocol_doubled_and_is_no_lower_than_the_grids() {
+    fn the_confirming_run_is_the_protocol_with_a_ten_times_longer_settle() {
+        let p = Params { controls: Controls { propulsion: 330.0, lateral_force: 150.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let setup = Setup { base: Params::default(), strides: Strides::default() };
+        let (normal, long) = (Protocol::for_params(&p), setup.confirming(&p));
+        assert_eq!((long.warmup, long.ramp, long.measure), (normal.warmup, normal.ramp, normal.measure));
+        assert!((long.settle - 10.0 * normal.settle).abs() < 1e-12 * long.settle);
+        // Against an explicit run of that protocol, not the memo's own.
+        let explicit = protocol::run(&p, &long).unwrap();
+        assert_eq!(settled(&setup, &p.controls).unwrap(), explicit.steady_curvature());
+        assert!(explicit.steady_curvature().is_some(), "{explicit:?}");
+    }
+
+    #[test]
+    fn a_transient_turn_does_not_hold() {
+        // The former lateral-force maximum at 5-15 cm/s (588 dyn, 474 dyn of lateral force,
+        // a = 1.13 cm): steady at 0.269 /cm in the default protocol, and 0.281 with every phase
+        // doubled (the former rule kept it, within 5%), but no steady turn after a ten times
+        // longer settle.
+        let c = Controls { propulsion: 588.1052631578947, lateral_force: 473.6842105263158, axial_shift: 1.1333333333333333, ..Controls::default() };
+        let p = Params { controls: c, ..Params::default() };
+        let default = Protocol::for_params(&p);
+        let swept = protocol::run(&p, &default).unwrap();
+        let k = swept.steady_curvature().expect("steady in the default protocol");
+        assert!((k - 0.269).abs() < 0.001, "{k}");
+        let doubled = protocol::run(&p, &default.scaled_to(2.0 * default.total()).unwrap()).unwrap().steady_curvature().expect("steady doubled");
+        assert!((doubled - k).abs() <= 0.05 * k, "{doubled}");
+        let setup = Setup { base: Params::default(), strides: Strides::default() };
+        assert_eq!(protocol::run(&p, &setup.confirming(&p)).unwrap().steady_curvature(), None);
+        let cell = CellResult::new(sweep::Cell { index: 0, controls: c, intensity: c.lateral_force, s: None }, &swept);
+        assert_eq!(holds(&setup, &cell).unwrap(), None);
+        // A steady cell whose long settle agrees within 2% holds, with that curvature.
+        let q = Params { controls: Controls { lateral_force: 150.0, propulsion: 330.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let o = protocol::run(&q, &Protocol::for_params(&q)).unwrap();
+        let long = protocol::run(&q, &setup.confirming(&q)).unwrap().steady_curvature().expect("steady with the long settle");
+        let cell = CellResult::new(sweep::Cell { index: 0, controls: q.controls, intensity: 150.0, s: None }, &o);
+        assert_eq!(holds(&setup, &cell).unwrap(), Some(long));
+    }
+
+    #[test]
+    fn a_refined_maximum_holds_and_no_neighbour_within_seven_percent_turns_more_sharply() {
         // Bending at about 3-5 cm/s with a = 1 cm on a coarse grid (0.5 rad steps): the grid
         // misses the sharpest turn, which lies between its intensities.
         let spec = single_grid(Strategy::Bending, (120.0, 180.0), 2, 5, &[1.0], Params::default());
+        let setup = Setup::of(&spec);
         let cells = sweep::run(&spec, None, &|_, _| {}).unwrap();
-        let m = refine(spec.kind, &spec.base, &cells, steps_of(&spec, false), &|_| true).unwrap().expect("a maximum");
+        let m = refine(spec.kind, &setup, &cells, steps_of(&spec, false), &|_| true).unwrap().expect("a maximum");
         let (grid, best) = (m.grid.steady_curvature().unwrap(), m.best.steady_curvature().unwrap());
-        assert!(best > 1.1 * grid, "grid {grid}, refined {best}");
-        assert!((m.best_doubled - best).abs() <= DOUBLED_TOLERANCE * best && m.converged, "{m:?}");
+        assert!(best > 1.05 * grid, "grid {grid}, refined {best}");
+        assert!(m.converged, "{m:?}");
+        assert!((m.best_settled - best).abs() <= HOLD_TOLERANCE * best, "{m:?}");
         // Off the coarse grid: an intensity between its steps.
         assert!((m.best.cell.intensity / 0.5).fract() > 1e-9, "{:?}", m.best.cell);
-        assert_eq!(holds(&spec.base, &m.best).unwrap(), Some(m.best_doubled));
+        // Its neighbours at +-7% in propulsion and bending, run alone: none holds more than 2%
+        // higher.
+        let c = m.best.cell.controls;
+        for f0 in [0.93, 1.0, 1.07].map(|x| x * c.propulsion) {
+            for delta in [0.93, 1.0, 1.07].map(|x| x * c.bending) {
+                let q = Params { controls: Controls { propulsion: f0, bending: delta, ..c }, ..Params::default() };
+                let o = protocol::run(&q, &Protocol::for_params(&q)).unwrap();
+                let Some(k) = o.steady_curvature() else { continue };
+                let long = protocol::run(&q, &setup.confirming(&q)).unwrap().steady_curvature();
+                let holds = long.is_some_and(|k2| (k2 - k).abs() <= HOLD_TOLERANCE * k);
+                assert!(!(holds && k > 1.02 * best), "neighbour F0 {f0} delta {delta}: {k} against {best}");
+            }
+        }
     }
 }

@@ -65,7 +65,7 @@ fn run(spec: &SweepSpec, label: &str) -> Res<Vec<CellResult>> {
 /// (`confirm::envelope`).
 pub fn envelope<'a>(cells: impl Iterator<Item = &'a CellResult>) -> Res<Curve> {
     let cells: Vec<&CellResult> = cells.collect();
-    Ok(confirm::envelope(&Params::default(), &cells, BIN).map_err(|er| er.to_string())?.into_iter().map(|p| (p.speed, p.curvature)).collect())
+    Ok(confirm::envelope(&confirm::Setup { base: Params::default(), strides: Strides::default() }, &cells, BIN).map_err(|er| er.to_string())?.into_iter().map(|p| (p.speed, p.curvature)).collect())
 }
 
 /// The speed bands of the paper's ordering (cm/s) and the strategy it names best in each.
@@ -91,7 +91,7 @@ struct Maximum {
     m: Confirmed,
 }
 
-const MAXIMA_HEADER: &str = "figure,subject,band_lo,band_hi,axial_shift_held,grid_curvature,grid_doubled,grid_speed,grid_propulsion,grid_intensity,grid_s,grid_axial_shift,curvature,doubled_curvature,speed,propulsion,bending,lateral_force,lateral_shift,axial_shift,intensity,s,duty_ratio_fore,duty_ratio_hind,rounds,converged,runs";
+const MAXIMA_HEADER: &str = "figure,subject,band_lo,band_hi,axial_shift_held,grid_curvature,grid_settled,grid_speed,grid_propulsion,grid_intensity,grid_s,grid_axial_shift,curvature,settled_curvature,speed,propulsion,bending,lateral_force,lateral_shift,axial_shift,intensity,s,duty_ratio_fore,duty_ratio_hind,rounds,converged,runs";
 
 fn maxima_csv(maxima: &[Maximum]) -> String {
     let o = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v}"));
@@ -108,14 +108,14 @@ fn maxima_csv(maxima: &[Maximum]) -> String {
             x.band.1,
             o(x.axial),
             o(g.steady_curvature()),
-            x.m.grid_doubled,
+            x.m.grid_settled,
             o(g.speed),
             g.cell.controls.propulsion,
             g.cell.intensity,
             o(g.cell.s),
             g.cell.controls.axial_shift,
             o(b.steady_curvature()),
-            x.m.best_doubled,
+            x.m.best_settled,
             o(b.speed),
             c.propulsion,
             c.bending,
@@ -138,7 +138,7 @@ fn maxima_csv(maxima: &[Maximum]) -> String {
 fn maximum(figure: &'static str, subject: String, spec: &SweepSpec, cells: &[CellResult], band: (f64, f64), axial: Option<f64>) -> Res<Option<Maximum>> {
     let steps = confirm::steps_of(spec, axial.is_none());
     let keep = |c: &CellResult| in_band(c, band) && axial.is_none_or(|a| c.cell.controls.axial_shift == a);
-    let m = confirm::refine(spec.kind, &spec.base, cells, steps, &keep).map_err(|er| er.to_string())?;
+    let m = confirm::refine(spec.kind, &confirm::Setup::of(spec), cells, steps, &keep).map_err(|er| er.to_string())?;
     Ok(m.map(|m| Maximum { figure, subject, band, axial, m }))
 }
 
@@ -488,12 +488,13 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         .map(|&(i, only_mixed)| {
             let (spec, r) = &fig9[i];
             let subject = if only_mixed { format!("{} mixed", spec.kind.label()) } else { spec.kind.label() };
-            let (peak, _) = confirm::best_holding(&spec.base, r.iter().filter(|c| !only_mixed || mixed(c))).map_err(|er| er.to_string())?;
+            let setup = confirm::Setup::of(spec);
+            let (peak, _) = confirm::best_holding(&setup, r.iter().filter(|c| !only_mixed || mixed(c))).map_err(|er| er.to_string())?;
             let mut out = None;
             if let Some((c, _)) = peak {
                 let a = c.cell.controls.axial_shift;
                 let keep = |c: &CellResult| c.cell.controls.axial_shift == a && (!only_mixed || mixed(c));
-                let m = confirm::refine(spec.kind, &spec.base, std::slice::from_ref(c), confirm::steps_of(spec, false), &keep).map_err(|er| er.to_string())?;
+                let m = confirm::refine(spec.kind, &setup, std::slice::from_ref(c), confirm::steps_of(spec, true), &keep).map_err(|er| er.to_string())?;
                 out = m.map(|m| Maximum { figure: "fig9", subject, band: (0.0, 42.0), axial: Some(a), m });
             }
             p9.update(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());

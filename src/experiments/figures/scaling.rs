@@ -110,7 +110,8 @@ fn summarise(mass: f64, base: &Params, by_kind: &[Vec<CellResult>]) -> Res<MassS
         .iter()
         .map(|cells| {
             let cells: Vec<&CellResult> = cells.iter().collect();
-            let points = confirm::envelope(base, &cells, width).map_err(|er| er.to_string())?;
+            let setup = confirm::Setup { base: *base, strides: Strides::default() };
+            let points = confirm::envelope(&setup, &cells, width).map_err(|er| er.to_string())?;
             Ok(points.iter().map(|p| ((p.speed / width) * BIN, p.curvature * body.length, p.curvature)).collect())
         })
         .collect::<Res<_>>()?;
