@@ -25,7 +25,7 @@
 
 use quadturn::experiments::confirm::{self, best_holding, refine, steps_of};
 use quadturn::experiments::sweep::{self, linspace, CellResult, Kind, Strategy, SweepSpec};
-use quadturn::model::params::{BendingCom, BendingFrame, DisplacementReference, Variant};
+use quadturn::model::params::{bending_frame, BendingCom, DisplacementReference, Variant};
 use quadturn::{run, Controls, Params, Protocol};
 
 const BIN: f64 = 2.0;
@@ -217,10 +217,10 @@ fn main() {
     }
     println!("## bending readings (default extension limit), bending sweep");
     for (bf, bc) in [
-        (BendingFrame::Segment, BendingCom::MassCentre),
-        (BendingFrame::Segment, BendingCom::Apex),
-        (BendingFrame::Body, BendingCom::MassCentre),
-        (BendingFrame::Body, BendingCom::Apex),
+        (bending_frame::SEGMENT, BendingCom::MassCentre),
+        (bending_frame::SEGMENT, BendingCom::Apex),
+        (bending_frame::BODY, BendingCom::MassCentre),
+        (bending_frame::BODY, BendingCom::Apex),
     ] {
         let variant = Variant { bending_frame: bf, bending_com: bc, ..default };
         let cells = sweep_of(variant, Strategy::Bending, grid);
@@ -229,6 +229,10 @@ fn main() {
         let (low, _) = best_holding(&setup, cells.iter().filter(|c| in_band(c, 0.0, 5.0))).expect("valid runs");
         let k = |x: Option<(&CellResult, f64)>| x.map_or(0.0, |(c, _)| c.steady_curvature().unwrap_or(0.0));
         let right = cells.iter().filter_map(|c| c.steady_curvature()).fold(0.0, f64::min);
-        println!("  {bf:?} frame, COM {bc:?}: largest left turn {:.3} /cm ({:.3} below 5 cm/s); most negative steady curvature {right:.3} /cm", k(all), k(low));
+        println!(
+            "  frame share {bf}, COM {bc:?}: largest left turn {:.3} /cm ({:.3} below 5 cm/s); most negative steady curvature {right:.3} /cm",
+            k(all),
+            k(low)
+        );
     }
 }

@@ -138,13 +138,18 @@ pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResu
             }
             parsed.params.set(spec.id, v);
         } else if accept != Accept::ControlsOnly && readings::is_reading(&key) {
-            let values = readings::values(&py_name(&key)).join(", ");
-            let text: String = value.extract().map_err(|_| invalid(&key, &value, &format!("one of {values}")))?;
+            let values = readings::values(&py_name(&key));
+            // A reading's valid values: its names, or (the bending frame) a share or its names.
+            let range = if values.is_empty() { quadturn::model::params::bending_frame::RANGE.to_string() } else { format!("one of {}", values.join(", ")) };
+            let text: String = match value.extract::<String>() {
+                Ok(t) => t,
+                Err(_) => value.extract::<f64>().map(|v| v.to_string()).map_err(|_| invalid(&key, &value, &range))?,
+            };
             if chosen.iter().any(|(k, _)| py_name(k) == py_name(&key)) {
                 return Err(value_error(format!("{} given twice: give each parameter once", py_name(&key))));
             }
             chosen.push((key.clone(), text.clone()));
-            readings::variant(&chosen).map_err(|_| value_error(ParamError::text(&key, &text, format!("one of {values}"))))?;
+            readings::variant(&chosen).map_err(|_| value_error(ParamError::text(&key, &text, range)))?;
         } else {
             let what = match (accept, spec_by_name(&key).is_some() || readings::is_reading(&key)) {
                 (Accept::AllButControls, true) => format!("'{key}' is a control, set by the sweep itself"),

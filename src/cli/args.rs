@@ -1,7 +1,7 @@
 //! What every command shares: option scanning, numbers with their ranges in error messages,
 //! and the model options (Table 1, the step and the readings of ambiguous points).
 
-use crate::model::params::{spec_by_name, BendingCom, BendingFrame, DisplacementReference, Group, ParamError, Params, TABLE};
+use crate::model::params::{bending_frame, spec_by_name, BendingCom, DisplacementReference, Group, ParamError, Params, TABLE};
 
 /// Bad command-line input: printed as one line on stderr, exit code 2.
 #[derive(Debug, PartialEq)]
@@ -20,7 +20,7 @@ pub(crate) fn invalid(name: &str, text: &str, range: &str) -> UsageError {
 
 pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
     ("displacement-reference", &["touchdown", "nominal-target", "hybrid"], "where the extension limit D is measured from"),
-    ("bending-frame", &["segment", "body"], "frame of each limb's propulsion under bending"),
+    ("bending-frame", &["segment", "body", "a share from 0 to 1"], "frame of each limb's propulsion under bending: the share of its segment's turn"),
     ("bending-com", &["mass-centre", "apex"], "COM of the bent body"),
 ];
 
@@ -135,8 +135,7 @@ fn set_variant(params: &mut Params, name: &str, value: &str) -> Result<(), Usage
         ("displacement-reference", "touchdown") => v.displacement_reference = DisplacementReference::Touchdown,
         ("displacement-reference", "nominal-target") => v.displacement_reference = DisplacementReference::NominalTarget,
         ("displacement-reference", "hybrid") => v.displacement_reference = DisplacementReference::Hybrid,
-        ("bending-frame", "segment") => v.bending_frame = BendingFrame::Segment,
-        ("bending-frame", "body") => v.bending_frame = BendingFrame::Body,
+        ("bending-frame", share) => v.bending_frame = bending_frame::parse(share).ok_or_else(|| invalid(name, value, bending_frame::RANGE))?,
         ("bending-com", "mass-centre") => v.bending_com = BendingCom::MassCentre,
         ("bending-com", "apex") => v.bending_com = BendingCom::Apex,
         _ => return Err(bad()),

@@ -89,7 +89,8 @@ pub fn help() -> String {
     // The defaults are Variant::default()'s, by its serde names (snake_case; the flags' are kebab).
     let defaults = serde_json::to_value(crate::model::params::Variant::default()).unwrap_or_default();
     for (name, values, doc) in VARIANT_FLAGS {
-        let default = defaults[name.replace('-', "_")].as_str().unwrap_or_default().replace('_', "-");
+        let value = &defaults[name.replace('-', "_")];
+        let default = value.as_str().map_or_else(|| value.to_string(), |v| v.replace('_', "-"));
         let _ = writeln!(s, "  --{name:<24} {doc}: {} (default {default})", values.join(" | "));
     }
     s
@@ -163,7 +164,7 @@ pub fn main(args: &[String]) -> i32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::params::BendingFrame;
+    use crate::model::params::bending_frame;
 
     fn args(s: &str) -> Vec<String> {
         s.split_whitespace().map(String::from).collect()
@@ -182,7 +183,13 @@ mod tests {
         assert!(r.json && r.duration.is_none());
         let Command::Run(r) = parse(&args("run --propulsion 330 --bending -0.5 --bending-frame body")).unwrap() else { panic!() };
         assert_eq!(r.params.controls.bending, -0.5);
-        assert_eq!(r.params.variant.bending_frame, BendingFrame::Body);
+        assert_eq!(r.params.variant.bending_frame, bending_frame::BODY);
+        let Command::Run(r) = parse(&args("run --propulsion 330 --bending 0.5 --bending-frame 0.25")).unwrap() else { panic!() };
+        assert_eq!(r.params.variant.bending_frame, 0.25);
+        assert_eq!(
+            err("run --propulsion 330 --bending-frame 1.5"),
+            "invalid bending-frame = '1.5': valid range is a share from 0 (body) to 1 (segment), or one of segment, body"
+        );
     }
 
     #[test]

@@ -158,7 +158,13 @@ fn local(kind: Kind, setup: &Setup, c: &CellResult, steps: Steps, values: &dyn F
 /// Confirm and refine the maximum of `cells` (a sweep of `kind` run with `setup`, with spacing
 /// `steps`) among the cells `keep` admits; the refined cells must pass `keep` too (a speed band,
 /// say). None if no cell holds.
-pub fn refine(kind: Kind, setup: &Setup, cells: &[CellResult], steps: Steps, keep: &(dyn Fn(&CellResult) -> bool + Sync)) -> Result<Option<Confirmed>, ParamError> {
+pub fn refine(
+    kind: Kind,
+    setup: &Setup,
+    cells: &[CellResult],
+    steps: Steps,
+    keep: &(dyn Fn(&CellResult) -> bool + Sync),
+) -> Result<Option<Confirmed>, ParamError> {
     let (start, mut runs) = best_holding(setup, cells.iter().filter(|c| keep(c)))?;
     let Some((grid, grid_settled)) = start else { return Ok(None) };
     let (mut best, mut best_settled) = (grid.clone(), grid_settled);
@@ -285,7 +291,10 @@ mod tests {
 
     #[test]
     fn the_confirming_run_is_the_protocol_with_a_ten_times_longer_settle() {
-        let p = Params { controls: Controls { propulsion: 330.0, lateral_force: 150.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let p = Params {
+            controls: Controls { propulsion: 330.0, lateral_force: 150.0, axial_shift: 1.0, ..Controls::default() },
+            ..Params::default()
+        };
         let setup = Setup { base: Params::default(), strides: Strides::default() };
         let (normal, long) = (Protocol::for_params(&p), setup.confirming(&p));
         assert_eq!((long.warmup, long.ramp, long.measure), (normal.warmup, normal.ramp, normal.measure));
@@ -302,7 +311,12 @@ mod tests {
         // a = 1.13 cm): steady at 0.269 /cm in the default protocol, and 0.281 with every phase
         // doubled (the former rule kept it, within 5%), but no steady turn after a ten times
         // longer settle.
-        let c = Controls { propulsion: 588.1052631578947, lateral_force: 473.6842105263158, axial_shift: 1.1333333333333333, ..Controls::default() };
+        let c = Controls {
+            propulsion: 588.1052631578947,
+            lateral_force: 473.6842105263158,
+            axial_shift: 1.1333333333333333,
+            ..Controls::default()
+        };
         let p = Params { controls: c, ..Params::default() };
         let default = Protocol::for_params(&p);
         let swept = protocol::run(&p, &default).unwrap();
@@ -315,7 +329,10 @@ mod tests {
         let cell = CellResult::new(sweep::Cell { index: 0, controls: c, intensity: c.lateral_force, s: None }, &swept);
         assert_eq!(holds(&setup, &cell).unwrap(), None);
         // A steady cell whose long settle agrees within 2% holds, with that curvature.
-        let q = Params { controls: Controls { lateral_force: 150.0, propulsion: 330.0, axial_shift: 1.0, ..Controls::default() }, ..Params::default() };
+        let q = Params {
+            controls: Controls { lateral_force: 150.0, propulsion: 330.0, axial_shift: 1.0, ..Controls::default() },
+            ..Params::default()
+        };
         let o = protocol::run(&q, &Protocol::for_params(&q)).unwrap();
         let long = protocol::run(&q, &setup.confirming(&q)).unwrap().steady_curvature().expect("steady with the long settle");
         let cell = CellResult::new(sweep::Cell { index: 0, controls: q.controls, intensity: 150.0, s: None }, &o);

@@ -18,7 +18,7 @@
 //! measures only.
 
 use crate::model::dynamics::Stats;
-use crate::model::params::{BendingCom, BendingFrame, DisplacementReference, ParamError, Params};
+use crate::model::params::{BendingCom, DisplacementReference, ParamError, Params};
 use crate::model::protocol::{self, Baseline, Footfalls, Outcome, Protocol, WarmedUp};
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -30,7 +30,6 @@ type Key = [u64; 21];
 fn key(p: &Params, protocol: &Protocol, turn_sign: f64) -> Key {
     let (b, c, v) = (&p.body, &p.controls, &p.variant);
     let reading = |r: DisplacementReference| r as u64;
-    let frame = |f: BendingFrame| f as u64;
     let com = |m: BendingCom| m as u64;
     [
         b.length.to_bits(),
@@ -46,7 +45,7 @@ fn key(p: &Params, protocol: &Protocol, turn_sign: f64) -> Key {
         c.lateral_shift.to_bits(),
         c.axial_shift.to_bits(),
         reading(v.displacement_reference),
-        frame(v.bending_frame),
+        v.bending_frame.to_bits(),
         com(v.bending_com),
         p.numerics.dt.to_bits(),
         protocol.warmup.to_bits(),

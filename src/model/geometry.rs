@@ -1,6 +1,7 @@
 //! Body-frame geometry: the limbs' nominal targets, body bending, and the axial and lateral
 //! shifts of touchdown. Body frame: x forward from the COM, y to the left.
 
+use crate::model::params::bending_frame::{BODY, SEGMENT};
 use crate::model::params::{BendingCom, Body, Controls, DisplacementReference, Variant};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -94,7 +95,8 @@ pub struct LimbGeometry {
     pub lateral_touchdown: DVec2,
     /// Orientation of the limb's segment relative to the body axis (+delta/2 fore, -delta/2 hind).
     pub segment: Rot,
-    /// Rotation applied to the propulsion direction (the segment's under `BendingFrame::Segment`).
+    /// Rotation applied to the propulsion direction: the segment's turn times the
+    /// `bending_frame` share.
     pub push_frame: Rot,
     /// Extension limit D (cm): reduced by the axial shift for forelimbs.
     pub max_displacement: f64,
@@ -111,11 +113,6 @@ impl LimbGeometry {
             DisplacementReference::NominalTarget => self.target,
         }
     }
-}
-
-fn explore_fraction() -> f64 {
-    static F: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
-    *F.get_or_init(|| std::env::var("QT_PUSH_FRACTION").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0))
 }
 
 /// The geometry of all four limbs.
@@ -136,7 +133,6 @@ impl Geometry {
             BendingCom::MassCentre => DVec2::new(0.0, -0.25 * body.length * fore.0.y),
             BendingCom::Apex => DVec2::ZERO,
         };
-        let push_bent = variant.bending_frame == crate::model::params::BendingFrame::Segment;
         // Left-turn lateral shift moves every paw toward -y: left limbs inward, right outward.
         let shift = DVec2::new(-controls.axial_shift, -controls.lateral_shift);
         let limbs = Limb::ALL.map(|limb| {
@@ -149,7 +145,11 @@ impl Geometry {
                 touchdown: apex + segment.apply(local + shift),
                 lateral_touchdown: apex + segment.apply(local + DVec2::new(0.0, shift.y)),
                 segment,
-                push_frame: if push_bent { Rot::new(explore_fraction() * if limb.is_fore() { half_bend } else { -half_bend }) } else { Rot::IDENTITY },
+                push_frame: match variant.bending_frame {
+                    BODY => Rot::IDENTITY,
+                    SEGMENT => segment,
+                    share => Rot::new(share * if limb.is_fore() { half_bend } else { -half_bend }),
+                },
                 max_displacement: d,
             }
         });

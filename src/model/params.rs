@@ -56,15 +56,56 @@ pub enum DisplacementReference {
     Hybrid,
 }
 
-/// In which frame a limb's propulsion acts when the body is bent.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BendingFrame {
-    /// Each limb pushes in its own segment's frame: the displacement-based direction is
-    /// rotated by +delta/2 (forelimbs) or -delta/2 (hindlimbs).
-    Segment,
+/// In which frame a limb's propulsion acts when the body is bent: the share of its segment's
+/// turn (delta/2) by which the paw-to-target direction is turned (docs/MODEL.md choice 4).
+pub mod bending_frame {
+    use serde::{de, Deserializer};
+    use std::fmt;
+
+    /// Each limb pushes in its own segment's frame: turned by +delta/2 (forelimbs) or -delta/2
+    /// (hindlimbs).
+    pub const SEGMENT: f64 = 1.0;
     /// All limbs push in the single body frame.
-    Body,
+    pub const BODY: f64 = 0.0;
+    /// The valid range, as error messages give it.
+    pub const RANGE: &str = "a share from 0 (body) to 1 (segment), or one of segment, body";
+
+    /// A share as named or written: `segment`, `body` or a number in [0, 1] (or its text).
+    pub fn parse(text: &str) -> Option<f64> {
+        match text.trim() {
+            "segment" => Some(SEGMENT),
+            "body" => Some(BODY),
+            t => t.parse::<f64>().ok().filter(|v| (0.0..=1.0).contains(v)),
+        }
+    }
+
+    /// Serde: a number in [0, 1], or `segment`, `body` or a number as text.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        struct Share;
+        impl de::Visitor<'_> for Share {
+            type Value = f64;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(RANGE)
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<f64, E> {
+                if (0.0..=1.0).contains(&v) {
+                    Ok(v)
+                } else {
+                    Err(E::invalid_value(de::Unexpected::Float(v), &self))
+                }
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<f64, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<f64, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<f64, E> {
+                parse(v).ok_or_else(|| E::invalid_value(de::Unexpected::Str(v), &self))
+            }
+        }
+        d.deserialize_any(Share)
+    }
 }
 
 /// Where the COM sits on the bent body.
@@ -83,8 +124,10 @@ pub enum BendingCom {
 pub struct Variant {
     /// Reference of the extension limit. Default hybrid.
     pub displacement_reference: DisplacementReference,
-    /// Frame of propulsion under bending. Default segment.
-    pub bending_frame: BendingFrame,
+    /// Share of its segment's turn (delta/2) by which a limb's propulsion is turned under
+    /// bending: 1 the segment's frame, 0 the body's (`bending_frame`).
+    #[serde(deserialize_with = "bending_frame::deserialize")]
+    pub bending_frame: f64,
     /// COM position under bending. Default mass centre.
     pub bending_com: BendingCom,
 }
@@ -137,7 +180,7 @@ impl Default for Variant {
     fn default() -> Self {
         Variant {
             displacement_reference: DisplacementReference::Hybrid,
-            bending_frame: BendingFrame::Segment,
+            bending_frame: bending_frame::SEGMENT,
             bending_com: BendingCom::MassCentre,
         }
     }
@@ -459,6 +502,10 @@ impl Params {
     pub fn validate(&self) -> Result<(), ParamError> {
         for s in TABLE.iter().filter(|s| s.group != Group::Controls) {
             s.check(self.get(s.id))?;
+        }
+        let share = self.variant.bending_frame;
+        if !(0.0..=1.0).contains(&share) {
+            return Err(ParamError::new("bending-frame", share, bending_frame::RANGE.into()));
         }
         self.controls.validate_against(&self.body)
     }

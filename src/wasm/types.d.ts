@@ -84,7 +84,9 @@ export interface Body {
 /** Readings of the paper's ambiguous points (docs/MODEL.md). */
 export interface Variant {
   displacementReference: 'touchdown' | 'nominal_target' | 'hybrid';
-  bendingFrame: 'segment' | 'body';
+  /** Share of its segment's turn by which a limb's propulsion is turned under bending: 1 the
+   * segment's frame, 0 the body's (given as input, also 'segment' or 'body'). */
+  bendingFrame: number;
   bendingCom: 'mass_centre' | 'apex';
 }
 

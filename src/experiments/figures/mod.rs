@@ -65,7 +65,11 @@ fn run(spec: &SweepSpec, label: &str) -> Res<Vec<CellResult>> {
 /// (`confirm::envelope`).
 pub fn envelope<'a>(cells: impl Iterator<Item = &'a CellResult>) -> Res<Curve> {
     let cells: Vec<&CellResult> = cells.collect();
-    Ok(confirm::envelope(&confirm::Setup { base: Params::default(), strides: Strides::default() }, &cells, BIN).map_err(|er| er.to_string())?.into_iter().map(|p| (p.speed, p.curvature)).collect())
+    Ok(confirm::envelope(&confirm::Setup { base: Params::default(), strides: Strides::default() }, &cells, BIN)
+        .map_err(|er| er.to_string())?
+        .into_iter()
+        .map(|p| (p.speed, p.curvature))
+        .collect())
 }
 
 /// The speed bands of the paper's ordering (cm/s) and the strategy it names best in each.

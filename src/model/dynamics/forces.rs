@@ -25,7 +25,7 @@ pub(super) struct Pushers {
     /// Nominal target, body frame (cm): what propulsion points toward.
     target_x: [f64; 4],
     target_y: [f64; 4],
-    /// The push frame's rotation (cos, sin): the segment's under `BendingFrame::Segment`.
+    /// The push frame's rotation (cos, sin): a share of the segment's (`Variant::bending_frame`).
     frame_c: [f64; 4],
     frame_s: [f64; 4],
     /// Lateral force (dyn): the control's value for forelimbs, zero for hindlimbs.
