@@ -409,3 +409,69 @@ fn the_figure_screen_bodies_are_table_1_scaled_and_a_panel_runs_on_them() {
     assert!(e(panel_plan(request(Some(JsValue::from_str("cat")), 1.0))).starts_with("invalid mass = 'cat': valid range is a number in [10, 4000] g"));
     assert!(e(panel_plan(request(Some(JsValue::from_f64(4000.0)), 9.0))).starts_with("invalid axial-shift = 9: valid range is [0, 7.1"));
 }
+
+fn text(v: &JsValue, key: &str) -> String {
+    get(v, key).as_string().unwrap_or_default()
+}
+
+fn touchdowns(sim: &Simulation, limb: &str) -> usize {
+    js_sys::Array::from(&sim.footfalls(0).unwrap()).iter().filter(|e| get(e, "touchdown").as_bool() == Some(true) && text(e, "limb") == limb).count()
+}
+
+#[wasm_bindgen_test]
+fn the_readout_judges_the_gait_by_the_figures_rule_from_a_settled_start() {
+    let slow = num(&[("propulsion", 100.0), ("bending", 0.5), ("axial-shift", 1.0)]);
+    let mut sim = Simulation::new(slow.clone()).unwrap();
+    assert_eq!(text(&sim.readout().unwrap(), "state"), "starting");
+    // The start run off-screen: a steady turn at once, with the figures' curvature.
+    sim.settle(None).unwrap();
+    let r = sim.readout().unwrap();
+    assert_eq!(text(&r, "state"), "turning", "{:?}", js_sys::JSON::stringify(&r));
+    let k = get(&r, "curvature").as_f64().unwrap();
+    let figure = get(&run_protocol(slow, None).unwrap(), "curvature").as_f64().unwrap();
+    assert!((k - figure).abs() < 0.01 * figure, "{k} live, {figure} in the figures");
+    assert!((get(&r, "radius").as_f64().unwrap() - 1.0 / k).abs() < 1e-12);
+    assert_eq!(get(&r, "strides").as_f64(), get(&r, "stridesNeeded").as_f64());
+    // A settled start to at least a given time.
+    let mut later = sim.fork();
+    later.settle(Some(60.0)).unwrap();
+    assert!(later.time() > 60.0 - 1e-6 && later.time() < 60.02, "{}", later.time());
+    assert!(later.settle(Some(-1.0)).is_err());
+    // One stride per advanceStride: to the next LF touchdown.
+    let n = touchdowns(&sim, "LF");
+    let s = sim.advance_stride();
+    assert!(s > 0.5 && s < 2.0 && touchdowns(&sim, "LF") == n + 1, "{s} s");
+    // A control that moves: settling again, and no curvature until judged.
+    sim.set_control("bending", 0.3).unwrap();
+    sim.advance(1.0).unwrap();
+    let r = sim.readout().unwrap();
+    assert_eq!((text(&r, "state"), get(&r, "curvature").is_null()), ("settling".into(), true));
+    assert!(get(&r, "strides").as_f64().unwrap() < get(&r, "stridesNeeded").as_f64().unwrap());
+    // So does a push.
+    let mut pushed = later.fork();
+    assert_eq!(text(&pushed.readout().unwrap(), "state"), "turning");
+    pushed.push(0.0, 20.0).unwrap();
+    assert_eq!(text(&pushed.readout().unwrap(), "state"), "settling");
+}
+
+#[wasm_bindgen_test]
+fn a_spin_on_the_spot_is_never_read_as_a_turn_and_a_fall_measures_nothing() {
+    // 500 dyn of lateral force at 100 dyn, from the page's start: it spins on a 1-cm circle.
+    let mut spin = Simulation::new(num(&[("propulsion", 100.0), ("lateral-force", 500.0), ("axial-shift", 1.0)])).unwrap();
+    for _ in 0..70 {
+        spin.advance(1.0).unwrap();
+        let r = spin.readout().unwrap();
+        assert!(text(&r, "state") != "turning" && get(&r, "curvature").is_null(), "{:?}", js_sys::JSON::stringify(&r));
+    }
+    let r = spin.readout().unwrap();
+    assert_eq!((text(&r, "state"), text(&r, "unsteady")), ("not_steady".into(), "spinning".into()));
+    // 0.5 rad of bending at 330 dyn tips over: after it, no measure.
+    let mut fall = Simulation::new(num(&[("propulsion", 330.0), ("bending", 0.5), ("axial-shift", 1.0)])).unwrap();
+    fall.settle(None).unwrap();
+    let r = fall.readout().unwrap();
+    assert_eq!(text(&r, "state"), "fallen");
+    for key in ["speed", "curvature", "radius", "strideFrequency"] {
+        assert!(get(&r, key).is_null(), "{key} after a fall");
+    }
+    assert!(!get(&r, "failure").is_null());
+}

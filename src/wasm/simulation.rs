@@ -1,28 +1,38 @@
 //! The model stepping in the browser: the `Simulation` facade (controls, time, frame buffer,
-//! COM trace, readouts, footfalls, pushes). Goals and schedules are in `steering.rs`.
+//! COM trace, readouts and their steady-turn verdict, footfalls, pushes, the settled start).
+//! Goals and schedules are in `steering.rs`.
 
 use super::convert::{control_spec, get_field, js_err, js_text, keys, number, params_from_js, to_js};
 use super::frame::{fill_frame, offsets, EVENTS_KEPT, TRACE_INTERVAL, TRACE_POINTS};
 use crate::model::dynamics;
 use crate::model::geometry::Limb;
-use crate::model::interactive::Steering;
+use crate::model::interactive::{self, Judgement, LiveRun, Steering, Unsteady, Verdict, MEASURE_STRIDES, PATIENCE_STRIDES, SETTLE_STRIDES};
 use crate::model::limbs::Transition;
 use crate::model::metrics::{duty_ratios, recent};
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::CONTROL_PERIOD;
+use crate::model::protocol::{estimated_stride_period, CONTROL_PERIOD};
 use crate::steering::pilot::Pilot;
 use crate::steering::schedule::Runner;
 use glam::DVec2;
 use serde::Serialize;
+use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
-/// Live readouts over the last strides (curvature from the last three reference touchdowns).
+/// Live readouts over the last strides, judged by the figures' steady-turn rule
+/// (`interactive::judge`).
 #[derive(Serialize)]
 struct Readout {
     t: f64,
+    /// Over the last three reference strides; None after a fall.
     speed: Option<f64>,
+    /// The mean curvature of the judged strides, for a steady gait only.
     curvature: Option<f64>,
     radius: Option<f64>,
+    state: Verdict,
+    unsteady: Option<Unsteady>,
+    spread: Option<f64>,
+    strides: usize,
+    strides_needed: usize,
     stride_frequency: Option<f64>,
     duty_factors: [Option<f64>; 4],
     duty_ratio_fore: Option<f64>,
@@ -72,7 +82,37 @@ pub struct Simulation {
     pub(super) trace_tags: Vec<u8>,
     pub(super) pilot: Option<Pilot>,
     pub(super) runner: Option<Runner>,
+    /// Time (s) of the last push: the gait is judged again from there.
+    pub(super) pushed_at: f64,
 }
+
+/// Straight baselines already run (`interactive::straight_baseline`), by the straight
+/// parameters: a few per page, and each costs a run of the protocol.
+const BASELINES_KEPT: usize = 64;
+thread_local! {
+    static BASELINES: RefCell<Vec<(Params, bool)>> = const { RefCell::new(Vec::new()) };
+}
+
+fn straight_baseline(params: &Params) -> bool {
+    let key = Params { controls: params.controls.with_asymmetry_gain(0.0), ..*params };
+    if let Some(known) = BASELINES.with_borrow(|b| b.iter().find(|(p, _)| *p == key).map(|(_, v)| *v)) {
+        return known;
+    }
+    let v = interactive::straight_baseline(&key);
+    BASELINES.with_borrow_mut(|b| {
+        if b.len() >= BASELINES_KEPT {
+            b.remove(0);
+        }
+        b.push((key, v));
+    });
+    v
+}
+
+/// Longest a settled start runs off-screen, in estimated strides past the protocol's start
+/// (its settling, measured and patience strides, twice over).
+const SETTLE_LIMIT_STRIDES: f64 = 2.0 * (SETTLE_STRIDES + MEASURE_STRIDES + PATIENCE_STRIDES) as f64;
+/// Longest one `advanceStride()` goes on without a touchdown of the reference forelimb (s).
+const STRIDE_LIMIT: f64 = 10.0;
 
 impl Simulation {
     pub(super) fn build(params: Params) -> Result<Simulation, ParamError> {
@@ -90,7 +130,50 @@ impl Simulation {
             trace_tags: vec![0; TRACE_POINTS],
             pilot: None,
             runner: None,
+            pushed_at: 0.0,
         })
+    }
+
+    /// The reference forelimb of the readouts: LF, RF for a right turn (as the protocol).
+    fn reference(&self) -> Limb {
+        if self.steering.target().turn_sign() < 0.0 {
+            Limb::RF
+        } else {
+            Limb::LF
+        }
+    }
+
+    /// The live verdict on the gait (`interactive::judge`).
+    fn judgement(&self) -> Judgement {
+        let applied = *self.steering.applied();
+        let params = Params { controls: applied, ..self.params };
+        let t = self.sim.time();
+        let run = LiveRun {
+            events: self.sim.events(),
+            reference: self.reference(),
+            since: self.steering.changed_at().max(self.pushed_at),
+            now: t,
+            starting: t < self.steering.start_end(),
+            fallen: self.sim.failure().is_some(),
+            straight: applied.is_straight(),
+            body_length: self.params.body.length,
+            stride_period: estimated_stride_period(&params),
+        };
+        interactive::judge(&run, || straight_baseline(&params))
+    }
+
+    /// Ticks until the next touchdown of `limb` (or `limit` s, or a fall); seconds advanced.
+    fn until_touchdown(&mut self, limb: Limb, limit: f64) -> f64 {
+        let (t0, n0) = (self.sim.time(), self.touchdowns(limb));
+        while self.sim.failure().is_none() && self.touchdowns(limb) == n0 && self.sim.time() < t0 + limit {
+            self.tick(CONTROL_PERIOD);
+        }
+        self.sim.time() - t0
+    }
+
+    /// Touchdowns of `limb` in the whole run (those dropped from the record included).
+    fn touchdowns(&self, limb: Limb) -> usize {
+        self.events_dropped + self.sim.events().iter().filter(|e| e.limb == limb && e.kind == Transition::Touchdown).count()
     }
 
     fn push_trace(&mut self) {
@@ -107,7 +190,7 @@ impl Simulation {
         let c = match &mut self.runner {
             Some(r) => {
                 let c = r.update(&self.sim);
-                self.steering.hold(c);
+                self.steering.hold(c, t);
                 c
             }
             None => self.steering.update(t, h),
@@ -198,6 +281,47 @@ impl Simulation {
         }
     }
 
+    /// Advance to the next touchdown of the reference forelimb (LF, RF in a right turn): one
+    /// stride, or less the first time. Stops at a fall, and after 10 s without one. Returns the
+    /// seconds advanced.
+    #[wasm_bindgen(js_name = advanceStride)]
+    pub fn advance_stride(&mut self) -> f64 {
+        let limb = self.reference();
+        self.until_touchdown(limb, STRIDE_LIMIT)
+    }
+
+    /// Start again from the same parameters and the current control targets, and run the start
+    /// off-screen as the measuring protocol does (8 strides of straight walking, the turn ramped
+    /// in over 6), then on until the readout can judge the gait (its settling and measured
+    /// strides, longer while it waits for a steady one), and to at least `at_least` seconds:
+    /// what a person then sees is the settled gait. It takes a few milliseconds; the readout's
+    /// verdict (`state`) is then `straight`, `turning`, `not_steady` or `fallen` (or still
+    /// `settling` past the longest pre-run, 48 strides).
+    pub fn settle(&mut self, at_least: Option<f64>) -> Result<(), JsError> {
+        let at_least = at_least.unwrap_or(0.0);
+        if !(at_least.is_finite() && (0.0..=600.0).contains(&at_least)) {
+            return Err(js_err(ParamError::new("at_least", at_least, "[0, 600] s".into())));
+        }
+        let params = Params { controls: *self.steering.target(), ..self.params };
+        *self = Simulation::build(params).map_err(js_err)?;
+        self.steering = Steering::protocol_start(&params);
+        let limit = (self.steering.start_end() + SETTLE_LIMIT_STRIDES * estimated_stride_period(&params)).max(at_least);
+        let limb = self.reference();
+        // The verdict changes at the reference forelimb's touchdowns: judged there only.
+        let (mut seen, mut judged) = (usize::MAX, false);
+        while self.sim.failure().is_none() && self.sim.time() < limit {
+            if self.sim.time() >= self.steering.start_end() && self.touchdowns(limb) != seen {
+                seen = self.touchdowns(limb);
+                judged = !matches!(self.judgement().verdict, Verdict::Starting | Verdict::Settling);
+            }
+            if judged && self.sim.time() >= at_least - 1e-9 {
+                break;
+            }
+            self.tick(CONTROL_PERIOD);
+        }
+        Ok(())
+    }
+
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
         self.sim.time()
@@ -247,23 +371,30 @@ impl Simulation {
         self.trace_count
     }
 
-    /// Live readouts from the last strides, the start-up stage and the failure, if any.
+    /// Live readouts: speed, stride frequency and duty factors over the last three strides; the
+    /// verdict on the gait by the figures' steady-turn rule over the last strides, and the
+    /// curvature and radius of a steady one; the start-up stage, who drives the controls and
+    /// the failure, if any. After a fall every measure is null.
     #[wasm_bindgen(unchecked_return_type = "Readout")]
     pub fn readout(&self) -> Result<JsValue, JsError> {
         let target = *self.steering.target();
-        let reference = if target.turn_sign() < 0.0 { Limb::RF } else { Limb::LF };
-        let events = self.sim.events();
-        // One window of the last three strides; its last curvature is the last three touchdowns'.
-        let window = recent(events, reference, 3);
-        let curv = window.as_ref().and_then(|w| w.curvatures.last().copied());
+        let failed = self.sim.failure().is_some();
+        // One window of the last three strides, for the measures that are not judged.
+        let window = recent(self.sim.events(), self.reference(), 3).filter(|_| !failed);
+        let j = self.judgement();
         let duty = window.as_ref().map_or([None; 4], |w| w.duty_factors);
-        let (fore, hind) = curv.map_or((None, None), |k| duty_ratios(&duty, k));
+        let (fore, hind) = j.curvature.map_or((None, None), |k| duty_ratios(&duty, k));
         let t = self.sim.time();
         let r = Readout {
             t,
             speed: window.as_ref().map(|w| w.speed),
-            curvature: curv,
-            radius: curv.filter(|k| k.abs() > 1e-6).map(|k| 1.0 / k),
+            curvature: j.curvature,
+            radius: j.curvature.filter(|k| k.abs() > 1e-6).map(|k| 1.0 / k),
+            state: j.verdict,
+            unsteady: j.why,
+            spread: j.spread,
+            strides: j.strides,
+            strides_needed: j.needed,
             stride_frequency: window.as_ref().map(|w| w.stride_frequency),
             duty_factors: duty,
             duty_ratio_fore: fore,
@@ -322,8 +453,11 @@ impl Simulation {
     }
 
     /// A push: an impulse (g cm/s, world frame) on the body, at most `pushLimit()` in size.
+    /// The readout judges the gait again from the push on.
     pub fn push(&mut self, jx: f64, jy: f64) -> Result<(), JsError> {
-        self.sim.push(DVec2::new(jx, jy)).map_err(js_err)
+        self.sim.push(DVec2::new(jx, jy)).map_err(js_err)?;
+        self.pushed_at = self.sim.time();
+        Ok(())
     }
 
     /// An exact copy in the same state (trace, goal and schedule too) that runs on its own.

@@ -132,16 +132,39 @@ export interface FailureReadout extends Failure {
 /** Duty factors (stance time over stride time) of LF, RF, LH, RH; null when not measured. */
 export type DutyFactorList = [number | null, number | null, number | null, number | null];
 
-/** Live measures over the last strides, a few times a second (`Simulation.readout()`). */
+/** What the live readout says of the gait, by the figures' steady-turn rule over its last
+ * strides (docs/MODEL.md points 12 and 13): the start-up is under way; the controls moved (or
+ * the body was pushed) too few strides ago to judge; a steady straight walk; a steady turn; not
+ * a steady turn (see `Unsteady`); fallen. */
+export type Verdict = 'starting' | 'settling' | 'straight' | 'turning' | 'not_steady' | 'fallen';
+
+/** Why a gait is not steady: its limbs do not step 1:1; its curvature wanders from stride to
+ * stride; the straight walk at this propulsion and axial shift circles by itself; it turns on a
+ * circle smaller than a quarter of its length (on the spot); its reference forelimb stopped. */
+export type Unsteady = 'not_locked' | 'wandering' | 'circling' | 'spinning' | 'stalled';
+
+/** Live measures over the last strides, a few times a second (`Simulation.readout()`). After a
+ * fall every measure is null. */
 export interface Readout {
   /** Simulated time (s). */
   t: number;
-  /** Mean COM speed over the last strides (cm/s). */
+  /** Mean COM speed over the last three reference-forelimb strides (cm/s). */
   speed: number | null;
-  /** Menger curvature of the last three reference-forelimb touchdowns (1/cm); + left. */
+  /** Mean Menger curvature of the judged strides (1/cm; + left), for a steady gait only: null
+   * unless `state` is 'straight' or 'turning'. */
   curvature: number | null;
-  /** 1 / curvature (cm), null when straight or not measured; negative turns right. */
+  /** 1 / curvature (cm), null unless steady and curved; negative turns right. */
   radius: number | null;
+  state: Verdict;
+  /** Why not steady, with state 'not_steady'; else null. */
+  unsteady: Unsteady | null;
+  /** Stride-to-stride spread (standard deviation) of the judged strides' curvature (1/cm), once
+   * judged. */
+  spread: number | null;
+  /** Reference-forelimb strides since the controls last moved (or a push), counted up to
+   * `stridesNeeded`: the settling and measured strides a verdict needs. */
+  strides: number;
+  stridesNeeded: number;
   /** Reference-forelimb strides per second (Hz). */
   strideFrequency: number | null;
   dutyFactors: DutyFactorList;

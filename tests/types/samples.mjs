@@ -86,6 +86,13 @@ export function collect(Q, views, memory) {
   method(sim, 'advance', 1);
   method(sim, 'advance', 1);
   method(sim, 'step');
+  method(sim, 'advanceStride');
+  // The settled start: the readout then has its verdict (and a steady turn its curvature).
+  const settled = new Q.Simulation({ propulsion: 330, 'lateral-force': 150, 'axial-shift': 1 });
+  method(settled, 'settle');
+  method(settled, 'readout');
+  method(settled, 'settle', 30);
+  settled.free();
   for (const name of ['time', 'dt', 'failed', 'framePtr', 'frameLen', 'tracePtr', 'traceHead', 'traceCount', 'traceTagPtr', 'params', 'readout']) method(sim, name);
   method(sim, 'footfalls', 0);
   const v = new views.StateViews(memory, Q.frameLayout());
