@@ -475,3 +475,23 @@ fn a_spin_on_the_spot_is_never_read_as_a_turn_and_a_fall_measures_nothing() {
     }
     assert!(!get(&r, "failure").is_null());
 }
+
+#[wasm_bindgen_test]
+fn a_run_in_whole_ticks_is_the_same_however_its_time_is_split() {
+    // A trial run off-screen (1-s calls) is the run the page's frames then show (0.03 s, 0.4 s).
+    let c = num(&[("propulsion", 330.0), ("bending", 0.25), ("axial-shift", 1.0)]);
+    let run = |chunks: &[f64]| {
+        let mut sim = Simulation::new(c.clone()).unwrap();
+        for &s in chunks.iter().cycle().take(2000) {
+            if sim.time() >= 6.0 - 1e-9 {
+                break;
+            }
+            sim.advance(s).unwrap();
+        }
+        (sim.time(), frame(&mut sim))
+    };
+    let (t1, a) = run(&[1.0]);
+    assert!((t1 - 6.0).abs() < 1e-9, "{t1}");
+    assert_eq!(run(&[0.5]), (t1, a.clone()), "1-s and 0.5-s calls");
+    assert_eq!(run(&[0.03, 0.4, 0.07, 0.5]), (t1, a), "1-s calls and a page's frames");
+}

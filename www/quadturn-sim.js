@@ -28,10 +28,11 @@
 // file), so it works under a Content-Security-Policy with style-src 'self'; the wasm needs
 // script-src 'wasm-unsafe-eval'.
 
-import init, { Simulation, controlTable, frameLayout, parseControl } from './pkg/quadturn.js';
+import init, { Simulation, controlTable, parameterTable, frameLayout, parseControl } from './pkg/quadturn.js';
 import { PlayArea, MEASURES } from './js/play/play-area.js';
 import { startControls } from './js/controls/defaults.js';
 import { SPEEDS } from './js/controls/url.js';
+import { rangesInWords } from './js/controls/labels.js';
 
 export const TAG = 'quadturn-sim';
 const OPTIONS = ['controls', 'measures', 'speed', 'paused', 'projector'];
@@ -40,7 +41,8 @@ const STYLES = ['play-area.css', 'quadturn-sim.css'].map((f) => new URL(f, impor
 /** The model, loaded once for every element (and shared with a page that loads it too). */
 const model = init().then((wasm) => {
   const rows = controlTable();
-  return { memory: wasm.memory, rows, names: rows.map((r) => r.name), layout: frameLayout(), defaults: startControls(rows) };
+  const bodyRows = parameterTable().filter((r) => r.group === 'body');
+  return { memory: wasm.memory, rows, bodyRows, names: rows.map((r) => r.name), layout: frameLayout(), defaults: startControls(rows) };
 });
 let controlNames = [];
 
@@ -158,6 +160,7 @@ export class QuadturnSim extends HTMLElement {
       memory: m.memory,
       layout: m.layout,
       rows: m.rows,
+      bodyRows: m.bodyRows,
       start,
       shown,
       compact: true,
@@ -277,7 +280,8 @@ export class QuadturnSim extends HTMLElement {
 
   #showInvalid() {
     const messages = [...this.#invalid.values()];
-    this.#play?.notice(messages.length ? `Not used: ${messages.join('; ')}.` : '');
+    // On the view in words; the event and the console keep the model's own message.
+    this.#play?.notice(messages.length ? `Not used: ${messages.map(rangesInWords).join('; ')}.` : '');
   }
 }
 

@@ -258,10 +258,24 @@ impl Simulation {
         Ok(())
     }
 
-    /// Advance by `seconds` of simulated time (0 to 1 s per call). Stops at a fall.
+    /// Advance by `seconds` of simulated time (0 to 1 s per call), in the protocol's control
+    /// ticks. Stops at a fall. A run advanced in whole ticks is the same however its time is
+    /// split into calls.
     pub fn advance(&mut self, seconds: f64) -> Result<(), JsError> {
         if !(seconds.is_finite() && (0.0..=1.0).contains(&seconds)) {
             return Err(js_err(ParamError::new("seconds", seconds, "[0, 1] s".into())));
+        }
+        // Whole control ticks where `seconds` is a number of them: then any split of a run into
+        // calls (a frame's, a trial run's) takes the same ticks, and gives the same run.
+        let ticks = (seconds / CONTROL_PERIOD).round();
+        if self.runner.is_none() && (ticks * CONTROL_PERIOD - seconds).abs() < 1e-9 {
+            for _ in 0..ticks as usize {
+                if self.sim.failure().is_some() {
+                    break;
+                }
+                self.tick(CONTROL_PERIOD);
+            }
+            return Ok(());
         }
         let end = self.sim.time() + seconds;
         while self.sim.failure().is_none() && self.sim.time() < end - 1e-12 {

@@ -186,10 +186,12 @@ test('E3. values that are not valid are named on the view, the console and in an
       ['measures', 'speed,pace', "invalid measures = 'speed,pace': valid range is a comma list of speed, curvature, radius"],
       ['speed', '3', "invalid speed = '3': valid range is one of 0.1, 0.25, 0.5, 1, 2, 4"],
     ];
+    // The view words the ranges ("from −2 to 2 rad"); the console and the event keep the model's message.
+    const inWords = (m) => page.evaluate(async (m) => (await import('./js/controls/labels.js')).rangesInWords(m), m);
     for (const [name, value, message] of cases) {
       await setAttr(page, '#slow', name, value);
       const s = await state(page, '#slow');
-      assert.ok(s.notice?.includes(message), `the view names it: ${s.notice}`);
+      assert.ok(s.notice?.includes(await inWords(message)), `the view names it: ${s.notice}`);
       await waitFor(() => p.warnings.some((w) => w.includes(message)), 5000, { label: `a console warning: ${message}` });
       assert.deepEqual(s.target, { propulsion: 100, bending: 0.4, 'lateral-force': 0, 'lateral-shift': 0, 'axial-shift': 1 }, `${name} = ${value}: nothing changed`);
     }
@@ -217,7 +219,7 @@ test('E3. values that are not valid are named on the view, the console and in an
     });
     assert.equal(start.target.propulsion, 330, 'the start value');
     assert.equal(start.target.bending, 0.3);
-    assert.match(start.notice, /invalid propulsion = 5000: valid range is \[10, 2000\] dyn/);
+    assert.match(start.notice, /invalid propulsion = 5000: valid range is from 10 to 2000 dyn/);
     const uncaught = p.errors.filter((e) => e.startsWith('pageerror'));
     assert.deepEqual(uncaught, [], 'nothing thrown');
   } finally {

@@ -155,6 +155,17 @@ export async function withPage(query, fn, options = {}) {
 
 export const text = (page, id) => page.$eval(`#${id}`, (el) => el.textContent.trim());
 
+/** The More measures' words for who steers (www/js/controls/labels.js MODE_WORDS) and for the
+ * start-up once over (STAGE_WORDS), and the readout's mode they stand for. */
+const MODES = { 'the sliders': 'manual', 'a goal': 'goal', 'a sequence': 'schedule' };
+export const STARTED = 'over';
+
+/** Who steers the model, as the readout's mode: manual, goal or schedule (from #out-mode). */
+export const mode = async (page) => {
+  const shown = await text(page, 'out-mode');
+  return MODES[shown] ?? shown;
+};
+
 /** parseFloat of an element's text (unicode minus accepted); NaN for "–" and the like. */
 export async function readNumber(page, id) {
   return parseFloat((await text(page, id)).replace(/\u2212/g, '-'));
@@ -250,7 +261,7 @@ export async function setSlider(page, id, v) {
 
 /**
  * Wait for a numeric readout to satisfy ok(v); returns v. With `stage`, #out-stage must read
- * that too (the curvature passes through small values of either sign during warm-up and ramp).
+ * that too (STARTED: the start-up is over).
  */
 export const waitReadout = (page, id, ok, label, { timeout = WAIT, stage } = {}) =>
   waitFor(

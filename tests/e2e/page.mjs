@@ -13,7 +13,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   TEST_TIMEOUT, base, origin, loadPage, withPage, text, readNumber, value, sleep, waitFor,
-  setSlider, goScreen, copyLink, fastForward, fitReport, cspViolations,
+  setSlider, goScreen, copyLink, fastForward, fitReport, cspViolations, mode, STARTED,
 } from './harness.mjs';
 
 const DESKTOPS = [
@@ -23,7 +23,6 @@ const DESKTOPS = [
 ];
 const SCREENS = ['walk', 'steer', 'figures', 'tour'];
 
-const mode = (page) => text(page, 'out-mode');
 const screenOf = (page) => page.evaluate(() => document.body.dataset.screen);
 
 /** Is the element's box wholly inside the window? */
@@ -163,7 +162,7 @@ test('P4. touch at 820x1180: a vertical swipe on the view scrolls and does not p
     await page.evaluate(() => { document.querySelector('.app').style.paddingBottom = '900px'; });
     const room = await page.evaluate(() => document.documentElement.scrollHeight - innerHeight);
     assert.ok(room > 300, `${room} px to scroll`);
-    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', 30_000, { label: 'the start-up to end', page });
+    await waitFor(async () => (await text(page, 'out-stage')) === STARTED, 30_000, { label: 'the start-up to end', page });
 
     // A swipe up on the view: the page scrolls, the model is not pushed.
     const v = await centre(page, '#view');
@@ -264,61 +263,106 @@ test('P4c. touch: a tapped cell of the figures map is the one read out and the o
 
 // ---------------------------------------------------------------- Reset all, projector, CSP
 
-test('P5. Reset all restores every default: controls, speed, playing, view options, projector, screen, tools, ghost, the Figures form; the address too', { timeout: TEST_TIMEOUT }, async () => {
+/** Every form control of every screen (the projector switch aside): id, value, checked. */
+const controlsNow = (page) => page.evaluate(() => [...document.querySelectorAll('input, select, textarea')]
+  .filter((e) => e.id !== 'contrast')
+  .map((e) => [e.id || e.name, e.type === 'checkbox' || e.type === 'radio' ? e.checked : e.value]));
+
+/** Move every form control of every screen away from what it shows now, as a person would
+ * (input and change events), the projector switch aside; returns how many. */
+const moveEveryControl = (page) => page.evaluate(() => {
+  let n = 0;
+  const fire = (e) => {
+    e.dispatchEvent(new Event('input', { bubbles: true }));
+    e.dispatchEvent(new Event('change', { bubbles: true }));
+    n++;
+  };
+  for (const e of document.querySelectorAll('input, select, textarea')) {
+    if (e.id === 'contrast') continue;
+    if (e.type === 'checkbox') {
+      e.checked = !e.checked;
+    } else if (e.type === 'radio') {
+      if (e.checked) continue;
+      e.checked = true;
+    } else if (e.tagName === 'SELECT') {
+      const other = [...e.options].findIndex((o, i) => i !== e.selectedIndex && !o.disabled);
+      if (other < 0) continue;
+      e.selectedIndex = other;
+    } else if (e.type === 'range') {
+      e.value = String(Number(e.value) === Number(e.max) ? e.min : e.max);
+    } else if (e.type === 'number') {
+      e.value = String((Number(e.value) || 0) + 3);
+    } else if (e.tagName === 'TEXTAREA') {
+      e.value += ' ';
+    } else {
+      continue;
+    }
+    fire(e);
+  }
+  return n;
+});
+
+test('P5. Reset all restores every control of every screen (the goal\'s cruise, the sequence editor, the ghost\'s fields, the Figures form, the Tour), keeps projector mode, and cleans the address', { timeout: TEST_TIMEOUT }, async () => {
   // The defaults as a fresh page shows them.
   let fresh;
   let freshFigures;
   await withPage('?paused=1', async ({ page }) => {
-    fresh = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll('.slider input')].map((i) => [i.id, i.type === 'checkbox' ? i.checked : i.value])));
     await page.waitForFunction(() => document.getElementById('fig-status').textContent === 'Not run yet.');
+    fresh = await controlsNow(page);
     freshFigures = await page.$eval('#fig-form', (f) => [...f.elements].filter((e) => e.id).map((e) => [e.id, e.value, e.getAttribute('max')]));
   });
   await withPage('?propulsion=700&bending=-0.3&lateral-shift=0.2&speed=2&paused=1&projector=1#steer', async ({ page }) => {
     await page.click('#view-toggle');
-    await page.uncheck('#follow');
-    await page.check('#show-forces');
-    await page.check('#show-loads');
     await page.click('#st-ghost');
     await page.click('#ghost-start');
-    await page.click('#st-goal');
-    await page.selectOption('#steer-course', 'eight');
-    await page.selectOption('#steer-policy', 'paper');
     await page.click('#st-push');
     await page.click('#push-tool');
     await page.click('#play');
-    await sleep(1500);
-    assert.equal(await page.evaluate(() => document.documentElement.classList.contains('contrast')), true);
-    // The Figures screen: another body, strategy and grid, and a panel computed on them.
+    await sleep(1000);
+    // The Tour on its last step, the Figures screen on another body with a panel computed.
+    await page.click('#tab-tour');
+    for (let k = 0; k < 8; k++) if (!(await page.isDisabled('#tour-next'))) await page.click('#tour-next');
     await page.click('#tab-figures');
     await page.selectOption('#fig-body', 'cat');
     await page.selectOption('#fig-kind', 'lateral-shift');
     await page.selectOption('#fig-resolution', '10');
     await page.click('#fig-run');
     await page.waitForFunction(() => /^done/.test(document.getElementById('fig-status').textContent), null, { polling: 100, timeout: 60_000 });
-    const figuresForm = () => page.$eval('#fig-form', (f) => [...f.elements].filter((e) => e.id).map((e) => [e.id, e.value, e.getAttribute('max')]));
+    const moved = await moveEveryControl(page);
+    const changed = (await controlsNow(page)).filter(([id, v]) => fresh.find(([f]) => f === id)?.[1] !== v).map(([id]) => id);
+    assert.ok(changed.length >= 30 && changed.includes('steer-cruise') && changed.includes('seq-json'), `${moved} controls moved, ${changed.length} differ from a fresh page's: ${changed.join(' ')}`);
+    assert.equal(await page.evaluate(() => document.documentElement.classList.contains('contrast')), true);
 
     await page.click('#reset-all');
     await sleep(300);
-    const now = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll('.slider input')].map((i) => [i.id, i.type === 'checkbox' ? i.checked : i.value])));
-    assert.deepEqual(now, fresh, 'the sliders and their boxes as on a fresh page');
-    assert.equal(await page.isChecked('#turn-left'), true, 'turn toward the left');
-    assert.equal(await value(page, 'speed'), '1', 'speed 1x');
+    const now = await controlsNow(page);
+    const differ = now.filter(([id, v]) => fresh.find(([f]) => f === id)?.[1] !== v);
+    assert.deepEqual(differ, [], 'every control as on a fresh page');
+    assert.equal(now.length, fresh.length, 'the same controls');
+    assert.equal(await page.isChecked('#contrast'), true, 'projector mode stays: it is how the room sees the page');
+    assert.equal(await page.evaluate(() => getComputedStyle(document.documentElement).fontSize), '20px');
+    assert.equal(await value(page, 'steer-cruise'), '330', 'the goal\'s cruise is the leg force again');
     assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'true', 'playing');
-    assert.deepEqual(await Promise.all(['follow', 'show-forces', 'show-loads'].map((id) => page.isChecked(`#${id}`))), [true, false, false], 'view options');
-    assert.equal(await page.isChecked('#contrast'), false, 'projector mode off');
-    assert.equal(await page.evaluate(() => getComputedStyle(document.documentElement).fontSize), '16px');
     assert.equal(await screenOf(page), 'walk', 'the first screen');
     assert.equal(await page.getAttribute('#tab-walk', 'aria-selected'), 'true');
     assert.equal(await page.getAttribute('#push-tool', 'aria-pressed'), 'false', 'no tool on the view');
     assert.equal(await page.isVisible('#tool-chip'), false);
+    assert.equal(await page.isVisible('#view-panel'), false, 'menus closed');
     assert.equal(await text(page, 'ghost-status'), 'none', 'no ghost');
-    assert.deepEqual([await value(page, 'steer-course'), await value(page, 'steer-policy')], ['point', 'best'], 'the goal form as it was');
     assert.equal(await page.getAttribute('#st-goal', 'aria-selected'), 'true', 'the Goal tab of the steering tools');
+    assert.equal(await text(page, 'tour-count'), 'Step 1 of 6', 'the Tour\'s first step');
     assert.ok((await readNumber(page, 'out-time')) < 1, 'the model from the start');
     assert.equal(new URL(page.url()).search + new URL(page.url()).hash, '', 'the address without settings or screen');
     assert.equal(await mode(page), 'manual');
-    assert.deepEqual(await figuresForm(), freshFigures, 'the Figures form as on a fresh page: Table 1\'s mouse');
+    const figuresForm = await page.$eval('#fig-form', (f) => [...f.elements].filter((e) => e.id).map((e) => [e.id, e.value, e.getAttribute('max')]));
+    assert.deepEqual(figuresForm, freshFigures, 'the Figures form as on a fresh page: Table 1\'s mouse');
     assert.deepEqual(await Promise.all(['fig-status', 'fig-caption', 'fig-hover'].map((id) => text(page, id))), ['Not run yet.', '', 'No cell selected.'], 'nothing computed');
+    // And a Goal tap now works on the view: the cruise it walks at is valid.
+    await goScreen(page, 'steer');
+    await page.click('#goal-tool');
+    const v = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
+    await page.mouse.click(v.left + v.width * 0.7, v.top + v.height * 0.3);
+    await waitFor(async () => (await mode(page)) === 'goal', 5000, { label: 'a goal from a tap after Reset all', page });
   });
 });
 
@@ -517,7 +561,12 @@ test('P10. a fall is told in plain words on the view without moving anything; "T
     assert.equal(await page.isVisible('#failure'), true, 'the model fell');
     const words = await text(page, 'failure-text');
     assert.match(words, /^Fell at t = [\d.]+ s: the body tipped over the edge of its support/, words);
-    assert.match(await text(page, 'out-state'), /^Fell: the body tipped over the edge of its support$/);
+    // The reason once, in the fall's box; the state says no more than that it fell, and the
+    // measures nothing.
+    assert.equal(await text(page, 'out-state'), 'Fell');
+    for (const id of ['out-speed', 'out-curvature', 'out-radius']) assert.equal(await text(page, id), '–', `#${id} after the fall`);
+    const told = await page.evaluate(() => [...document.querySelectorAll('body *')].filter((e) => e.children.length === 0 && e.getClientRects().length && /tipped over/.test(e.textContent)).length);
+    assert.equal(told, 1, 'the reason is on the page once');
     assert.equal(await page.getAttribute('#failure', 'role'), 'alert');
     assert.ok(await inView(page, '#recover-backoff') && await inView(page, '#recover-reset'), 'the actions are on the view');
     const box = await page.$eval('#failure', (f) => f.closest('.pa-stage') !== null);
@@ -526,12 +575,14 @@ test('P10. a fall is told in plain words on the view without moving anything; "T
 
     await page.click('#recover-backoff');
     await fastForward(page, 0.2);
+    // Half the turn stands in its trial run off-screen: that is what it takes.
     assert.equal(Number(await value(page, 'ctl-bending')), 0.25, 'the turn halved');
+    assert.match(await text(page, 'backoff-text'), /^The turn is down to half of what fell: that walked through a trial run of 40 s\.$/);
     assert.equal(await page.isVisible('#failure'), false);
     assert.ok((await readNumber(page, 'out-time')) < 1, 'from the start');
     await fastForward(page, 20);
     assert.equal(await page.isVisible('#failure'), false, 'walking, not fallen, 20 s on');
-    assert.equal(await text(page, 'out-stage'), 'steering');
+    assert.equal(await text(page, 'out-stage'), STARTED);
     const k = await readNumber(page, 'out-curvature');
     assert.ok(k > 0.03, `and turning left (${k} /cm)`);
 
@@ -550,7 +601,7 @@ test('P10. a fall is told in plain words on the view without moving anything; "T
     await page.click('#recover-reset');
     await fastForward(page, 15);
     assert.equal(await page.isVisible('#failure'), false, 'after Reset it walks');
-    assert.equal(await text(page, 'out-stage'), 'steering');
+    assert.equal(await text(page, 'out-stage'), STARTED);
     assert.ok((await readNumber(page, 'out-speed')) > 5, 'at its pace');
   }, { clock: true });
 });
@@ -566,10 +617,10 @@ const REGIMES = {
 };
 
 /** Run what the page has far past its start-up; its speed and curvature as the page shows them. */
-async function walkOn(page, what) {
-  await fastForward(page, 24, { chunk: 6 });
+async function walkOn(page, what, seconds = 24) {
+  await fastForward(page, seconds, { chunk: 6 });
   assert.equal(await page.isVisible('#failure'), false, `${what} fell: ${await text(page, 'failure-text')}`);
-  assert.equal(await text(page, 'out-stage'), 'steering', `${what}: past the start-up`);
+  assert.equal(await text(page, 'out-stage'), STARTED, `${what}: past the start-up`);
   return { speed: await readNumber(page, 'out-speed'), curvature: await readNumber(page, 'out-curvature') };
 }
 
@@ -607,7 +658,8 @@ test('P11b. the bending plus lateral force preset turns sharper than the same be
   }, { clock: true });
   const link = `?speed=4&${Object.entries(bend).map(([n, v]) => `${n}=${v}`).join('&')}`;
   await withPage(link, async ({ page }) => {
-    const alone = await walkOn(page, `the same bend alone (${link})`);
+    // From the page's own start (a link): the start, and 12 strides of 1.4 s to judge the turn.
+    const alone = await walkOn(page, `the same bend alone (${link})`, 40);
     assert.ok(both.curvature > 1.1 * alone.curvature, `${both.curvature} against ${alone.curvature} /cm`);
   }, { clock: true });
 });
@@ -716,20 +768,5 @@ test('P15. Tab order follows the screen: down each column, then the next column 
       }
       if (screen === 'walk') assert.ok(order.indexOf('speed') < order.indexOf('ctl-propulsion'), 'the time controls, then the sliders');
     }
-  });
-});
-
-test('P16. the tour steps through the paper\'s claims, each loading its regime', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('#tour', async ({ page }) => {
-    assert.match(await text(page, 'tour-count'), /^Step 1 of 5$/);
-    await page.click('#tour-next');
-    assert.match(await text(page, 'tour-title'), /bend/i);
-    await page.click('#tour-show');
-    await sleep(300);
-    assert.equal(Number(await value(page, 'ctl-bending')), 0.5, 'the bending preset is on the sliders');
-    assert.match(await text(page, 'tour-result'), /watch the speed and the curvature/);
-    assert.ok((await readNumber(page, 'out-time')) < 1, 'from the start');
-    await page.click('#tour-prev');
-    assert.equal(await page.isDisabled('#tour-prev'), true, 'the first step');
   });
 });

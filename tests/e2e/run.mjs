@@ -18,7 +18,7 @@ import { spawnSync } from 'node:child_process';
 import {
   ROOT, ARTIFACTS, WAIT, TEST_TIMEOUT, origin, loadPage, withPage, text, readNumber, value, snapshot,
   failureText, sleep, waitFor, readSettled, setSlider, waitReadout, canvasStats, EXPECT_NO_FAILURE,
-  goScreen, copyLink, fastForward,
+  goScreen, copyLink, fastForward, mode, STARTED,
 } from './harness.mjs';
 import { SUB } from './helpers.mjs';
 
@@ -59,7 +59,7 @@ test('2. the main and footfall canvases are drawn', { timeout: TEST_TIMEOUT }, a
 });
 
 const TURN_START = '?speed=4&axial-shift=1&propulsion=330';
-const STEERING = { stage: 'steering' };
+const STEERING = { stage: STARTED };
 
 // Bending 0.2 rad, not more: at propulsion 330 dyn the model itself falls from about 0.4 rad
 // (`quadturn run --propulsion 330 --bending 0.4 --axial-shift 1` falls during settle).
@@ -414,7 +414,8 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
     assert.ok(Math.abs(Number(await value(page, 'ctl-propulsion')) - detail.propulsion) <= 5, '#ctl-propulsion took the cell value');
     assert.equal(Number(await value(page, 'ctl-axial-shift')), 1);
     // It says what the model took: the sliders' values, not the cell's unrounded ones.
-    assert.equal(await text(page, 'fig-loaded'), `Loaded into the model, on the sliders' steps: propulsion ${await value(page, 'ctl-propulsion')} dyn · lateral force ${force.v} dyn.`);
+    // (After what the figure says of a cell that fell or made no steady turn.)
+    assert.match(await text(page, 'fig-loaded'), new RegExp(`^(This cell [^.]+\\. )?Loaded into the model, on the sliders' steps: propulsion ${await value(page, 'ctl-propulsion')} dyn · lateral force ${force.v} dyn\\.$`));
     assert.equal(await page.isVisible('#fig-watch'), true, 'a way to see the cell walk');
     assert.equal(await page.evaluate(() => document.body.dataset.screen), 'figures', 'loading a cell keeps the figures on screen');
     console.log(`figures: loaded cell ${JSON.stringify(detail)} -> slider lateral force ${force.v} dyn`);
@@ -455,7 +456,7 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift: axial });
     console.log(`figures: 10x10 cat panel: ${run.status}`);
     const caption = await text(page, 'fig-caption');
-    assert.match(caption, /^Lateral force, 0 to 80000 dyn on a body of 4000 g .*propulsion 5440–216000 dyn .*of 100 cells stable\.$/);
+    assert.match(caption, /^Lateral force, 0 to 80000 dyn on a body of 4000 g .*propulsion 5440–216000 dyn .*of 100 cells stable\. Colour: steady turns only, 0 to 0\.14 \/cm, the scale every panel of this body shares\.$/);
     const stable = Number(caption.match(/(\d+) of 100 cells stable/)[1]);
     assert.ok(stable > 10, `${stable} stable cells on the cat`);
     // A click reads the cell but leaves the live model (the mouse) alone.
@@ -498,7 +499,7 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     await page.selectOption('#fig-body', 'cat');
     await page.fill('#fig-axial-shift', '9');
     await page.click('#fig-run');
-    await waitFor(async () => /^error: invalid axial-shift = 9: valid range is \[0, 7\.1/.test(await text(page, 'fig-status')), 5000, { label: 'the axial-shift error for the cat' });
+    await waitFor(async () => /^error: invalid axial-shift = 9: valid range is from 0 to 7\.1/.test(await text(page, 'fig-status')), 5000, { label: 'the axial-shift error for the cat' });
     assert.equal(await page.getAttribute('#fig-axial-shift', 'aria-invalid'), 'true');
     assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
   });
@@ -608,7 +609,6 @@ async function dragOnView(page, from, dx, dy) {
 }
 
 const position = async (page) => (await text(page, 'out-position')).replace(/\u2212/g, '-').replace(/\s*cm$/, '').split(',').map(Number);
-const mode = (page) => text(page, 'out-mode');
 const locked = (page) => page.$eval('#manual-controls', (f) => f.disabled);
 /** The five sliders' values and the turn direction, as shown. */
 const sliders = (page) => page.evaluate(() => ({
@@ -663,7 +663,7 @@ test('12a. goal steering: the corner course with the "best" policy is reached, t
     }
     assert.ok(announced, `the corner course was reached: ${JSON.stringify(await snapshot(page))}`);
     assert.equal(await page.getAttribute('#steer-announce', 'role'), 'status');
-    assert.equal(await text(page, 'steer-progress'), '100 %');
+    assert.equal(await text(page, 'steer-progress'), 'reached');
     assert.ok(progress.length >= 3 && progress[0] < 50, `progress seen: ${progress.join(', ')}`);
     assert.ok(progress.every((p, i) => i === 0 || p >= progress[i - 1] - 1), `progress never goes back: ${progress.join(', ')}`);
     const time = await readNumber(page, 'steer-time');
@@ -696,7 +696,7 @@ test('12a. goal steering: the corner course with the "best" policy is reached, t
     }
     await fastForward(page, 2);
     assert.deepEqual(await sliders(page), handed, 'and keep them: nothing takes them back');
-    assert.match(await text(page, 'out-state'), /^Walking \(goal reached in/);
+    assert.match(await text(page, 'out-state'), /^(Settling: \d+ of 12 strides|Turning steadily, radius [\d.]+ cm (left|right)|Walking straight) \(goal reached in/);
     await EXPECT_NO_FAILURE(page);
     console.log(`goal: corner with "best" in ${time} s simulated, strategies ${[...configs].join(' / ')}; handed back ${JSON.stringify(applied)}; ${announced}`);
   }, { clock: true });
@@ -771,7 +771,7 @@ test('12c. with the push tool, a drag on the view pushes the body; a very strong
       return { t: n('out-time'), x: n('out-position') };
     });
     await page.click('#st-push');
-    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+    await waitFor(async () => (await text(page, 'out-stage')) === STARTED, WAIT, { label: 'the start-up to end', page });
     const view = await viewBox(page);
     // Without the tool, a drag is nothing.
     await dragOnView(page, { x: view.cx + 2 * view.perCm, y: view.cy + 3 * view.perCm }, -5 * view.perCm, 0);
@@ -839,7 +839,7 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     await page.click('#st-ghost');
     assert.equal(await text(page, 'ghost-status'), 'none');
     assert.equal(await page.isDisabled('#ghost-remove'), true, 'nothing to remove yet');
-    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+    await waitFor(async () => (await text(page, 'out-stage')) === STARTED, WAIT, { label: 'the start-up to end', page });
     await page.click('#ghost-start');
     const t = async () => Number((/t = ([\d.]+) s/.exec(await text(page, 'ghost-status')) ?? [])[1]);
     await waitFor(async () => /^running: t = /.test(await text(page, 'ghost-status')), 5000, { label: 'the ghost to run', page });
@@ -851,12 +851,13 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     // Its own controls: a lateral force turns the ghost while the model walks straight on.
     await page.fill('#ghost-lateral-force', '200');
     await page.click('#ghost-apply');
+    // The ghost's status words its verdict: a steady turn with its radius.
     const k = await waitFor(async () => {
-      const m = /curvature ([\d.-]+) \/cm/.exec(await text(page, 'ghost-status'));
-      return m && Number(m[1]) > 0.03 && Number(m[1]);
+      const m = /turning steadily, radius ([\d.]+) cm left/.exec(await text(page, 'ghost-status'));
+      return m && 1 / Number(m[1]) > 0.03 && 1 / Number(m[1]);
     }, WAIT, { label: 'the ghost to turn', page });
-    const main = await readNumber(page, 'out-curvature');
-    assert.ok(Math.abs(main) < 0.01, `the model itself still walks straight (curvature ${main})`);
+    const main = await waitReadout(page, 'out-curvature', (v) => Math.abs(v) < 0.01, 'to read a straight walk (the model itself)');
+    assert.equal(await text(page, 'out-state'), 'Walking straight');
     await page.fill('#ghost-bending', '9');
     await page.click('#ghost-apply');
     assert.match(await text(page, 'ghost-message'), /bending/, 'a bad ghost control is reported');
@@ -1089,7 +1090,7 @@ test('12f. goal, push, ghost and sequence controls are labelled and work from th
       .filter((el) => (el.tagName === 'BUTTON' ? !el.textContent.trim() : !(el.labels?.length || el.getAttribute('aria-labelledby') || el.getAttribute('aria-label'))))
       .map((el) => el.id || el.outerHTML.slice(0, 60))));
     assert.deepEqual(unlabelled, [], 'every control and readout has a label');
-    await waitFor(async () => (await text(page, 'out-stage')) === 'steering', WAIT, { label: 'the start-up to end', page });
+    await waitFor(async () => (await text(page, 'out-stage')) === STARTED, WAIT, { label: 'the start-up to end', page });
 
     // The steering tools are tabs: the arrow keys move between them.
     await page.focus('#st-goal');

@@ -4,7 +4,7 @@
 // Data flows controls -> model -> state -> drawing (see js/play/play-area.js).
 
 import init, {
-  Simulation, controlTable, presets as presetList, frameLayout, checkControl,
+  Simulation, controlTable, parameterTable, presets as presetList, frameLayout, checkControl,
   courses, policies, configurations, exampleSchedules, pushLimit,
 } from '../pkg/quadturn.js';
 import { PlayArea } from './play/play-area.js';
@@ -17,6 +17,7 @@ import { Ghost } from './steering/ghost.js';
 import { SequencePanel } from './steering/sequence.js';
 import { Tour } from './tour/tour.js';
 import { bindTabs } from './tabs.js';
+import { rangesInWords } from './controls/labels.js';
 
 const $ = (id) => document.getElementById(id);
 const SCREENS = ['walk', 'steer', 'figures', 'tour'];
@@ -38,11 +39,13 @@ async function main() {
   let sequence;
   let ghost;
   let pusher;
+  let tour;
   const play = new PlayArea($('play-area'), {
     Simulation,
     memory: wasm.memory,
     layout,
     rows,
+    bodyRows: parameterTable().filter((r) => r.group === 'body'),
     start,
     shown: embed ? url.shown ?? CONTROL_NAMES : CONTROL_NAMES,
     presets,
@@ -50,12 +53,12 @@ async function main() {
     hooks: {
       scene: () => ({ ghost: ghost.scene(), course: steer.coursePath }),
       advance: (s) => ghost.advance(s),
-      step: () => ghost.step(),
       readout(r) {
         steer.update();
         sequence.update();
         ghost.update();
         pusher.update(r);
+        tour.update();
       },
       state: (r) => steer.state(r) ?? sequence.stateText(r),
       reset() {
@@ -92,6 +95,7 @@ async function main() {
     contrast: () => document.documentElement.classList.contains('contrast'),
     onStart: () => sequence.dropped(),
     onActive: handBack,
+    notice: (text) => play.notice(text),
   });
   sequence = new SequencePanel($('box-seq'), {
     examples: exampleSchedules(),
@@ -102,6 +106,7 @@ async function main() {
     onActive: handBack,
   });
   ghost = new Ghost($('box-ghost'), {
+    Simulation,
     memory: wasm.memory,
     layout,
     rows,
@@ -161,19 +166,38 @@ async function main() {
   // core from them, and nobody watches it then.
   document.addEventListener('quadturn-sweep', (e) => play.loop.hold(e.detail.running));
   document.addEventListener('quadturn-load', (e) => {
-    play.load({ ...defaults, ...e.detail });
+    play.load({ ...defaults, ...e.detail }, { settled: true });
     if (!play.loop.playing) play.loop.setPlaying(true);
     // What the model took: the sliders' values, on their steps.
     document.dispatchEvent(new CustomEvent('quadturn-loaded', { detail: play.values() }));
   });
 
-  new Tour($('screen-tour'), {
+  // The Tour: each regime from its settled gait (and its rival beside it as a ghost), at 1x.
+  tour = new Tour($('screen-tour'), {
     presets,
-    show(p) {
-      play.load(p.controls);
+    show(controls, rival) {
+      ghost.clear();
+      play.load(controls, { settled: true });
+      if (rival) ghost.startSettled(rival.controls, rival.label);
       play.setSpeed(1);
       if (!play.loop.playing) play.loop.setPlaying(true);
     },
+    setUp(controls) {
+      ghost.clear();
+      play.load(controls);
+      play.setSpeed(1);
+      play.loop.setPlaying(false);
+    },
+    measure(controls) {
+      const sim = new Simulation({ ...play.sim.params(), controls: { ...play.sim.params().controls, ...controls } });
+      try {
+        sim.settle();
+        return sim.readout();
+      } finally {
+        sim.free();
+      }
+    },
+    readouts: () => ({ model: play.sim.readout(), ghost: ghost.readout() }),
   });
 
   // Projector mode: the root's class, which sets the sizes (style.css) and the palettes.
@@ -206,30 +230,33 @@ async function main() {
     }
   });
 
-  // Reset all: every default, and a clean address, so a reload starts fresh too.
+  // Reset all: every control of every screen back to its default, and a clean address (so a
+  // reload starts fresh too). Projector mode is how the room sees the page, not a setting of
+  // the model: it stays. The sliders first: the goal form's cruise follows the leg force.
   $('reset-all').addEventListener('click', () => {
     ghost.clear();
     sequence.resetForm();
+    play.resetAll(defaults);
     steer.resetForm();
     document.dispatchEvent(new CustomEvent('quadturn-reset-all')); // the Figures screen's form
-    play.resetAll(defaults);
-    projector(false);
+    tour.reset();
     steerTabs.select('goal');
     screens.select('walk');
+    $('help').close();
     history.replaceState(null, '', location.pathname);
-    toast('Everything is back to its start.');
+    toast('Everything is back to its start (projector mode stays as it is).');
   });
 
   $('help-open').addEventListener('click', () => $('help').showModal());
   $('help-close').addEventListener('click', () => $('help').close());
 
-  bindShortcuts({ toggle: () => play.loop.toggle(), step: () => play.loop.step(), reset: () => play.reset() });
+  bindShortcuts({ toggle: () => play.loop.toggle(), step: (stride) => play.loop.step(stride), reset: () => play.reset() });
 
   // The rest of the link: speed, paused, projector; and what in it was wrong.
   if (url.speed) play.setSpeed(url.speed);
   if (url.paused) play.loop.setPlaying(false);
   if (url.projector) projector(true);
-  if (url.errors.length) play.notice(`Not used from the link (the defaults instead): ${url.errors.join('; ')}.`);
+  if (url.errors.length) play.notice(`Not used from the link (the defaults instead): ${url.errors.map(rangesInWords).join('; ')}.`);
 
   $('noscript-message').hidden = true;
   document.body.dataset.ready = '1';

@@ -1,5 +1,5 @@
 // Keyboard shortcuts that leave native keyboard use of buttons, fields and tabs alone:
-// Space play/pause, S a single step, R reset.
+// Space play/pause, S a step of one frame (Shift+S: of one stride), R reset.
 
 export function bindShortcuts(actions) {
   document.addEventListener('keydown', (e) => {
@@ -14,7 +14,7 @@ export function bindShortcuts(actions) {
       actions.toggle();
     } else if (e.key === 's' || e.key === 'S') {
       e.preventDefault();
-      actions.step();
+      actions.step(e.shiftKey);
     } else if (e.key === 'r' || e.key === 'R') {
       e.preventDefault();
       actions.reset();

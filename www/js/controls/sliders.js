@@ -6,7 +6,7 @@
 //
 // Everything is looked up inside the element given (`root`), never in the rest of the page.
 
-import { CONTROL_WORDS, TURNING } from './labels.js';
+import { CONTROL_WORDS, TERM_WORDS, TURNING, rangeWords } from './labels.js';
 
 function digits(step) {
   return Math.max(0, Math.min(3, Math.ceil(-Math.log10(step))));
@@ -80,7 +80,12 @@ function touchDrag(row, input) {
   row.addEventListener('pointercancel', () => { g = null; });
 }
 
-const rangeText = (row) => `${row.minExclusive ? '(' : '['}${row.min}, ${row.max}${row.maxExclusive ? ')' : ']'} ${row.unit}`;
+/** The body's symbols a control's doc uses ("|s| < h"), each defined: [symbol, words]. */
+function terms(doc, bodyRows) {
+  return bodyRows
+    .filter((b) => TERM_WORDS[b.symbol] && new RegExp(`(^|[^A-Za-z_])${b.symbol}([^A-Za-z_]|$)`).test(doc))
+    .map((b) => [b.symbol, `${TERM_WORDS[b.symbol]}; ${b.default} ${b.unit} for this mouse`]);
+}
 
 export class ControlPanel {
   /**
@@ -89,11 +94,13 @@ export class ControlPanel {
    * @param {object[]} rows the controls' parameter-table rows (name, symbol, unit, min, max,
    *   step, doc, ...)
    * @param {object} o onChange(controls) with signed values, on every change by hand; shown: the
-   *   names of the sliders to show (the others keep their values, out of sight)
+   *   names of the sliders to show (the others keep their values, out of sight); bodyRows: the
+   *   body's rows of the parameter table, to define the symbols the details use
    */
-  constructor(root, rows, { onChange, shown = rows.map((r) => r.name) }) {
+  constructor(root, rows, { onChange, shown = rows.map((r) => r.name), bodyRows = [] }) {
     this.root = root;
     this.rows = rows;
+    this.bodyRows = bodyRows;
     this.onChange = onChange;
     this.inputs = {};
     this.outputs = {};
@@ -132,8 +139,9 @@ export class ControlPanel {
       el('p', {}, words.more),
       el('dl', {},
         el('dt', {}, 'In the paper'), el('dd', {}, `${words.paper}, symbol ${row.symbol}`),
-        el('dt', {}, 'Unit and range'), el('dd', {}, `${row.unit}, ${turning ? `0 to ${row.max} toward the turn (signed ${rangeText(row)})` : rangeText(row)}`),
-        el('dt', {}, 'The model'), el('dd', {}, row.doc)),
+        el('dt', {}, 'Unit and range'), el('dd', {}, `${row.unit}; ${turning ? `0 to ${row.max} toward the turn (as a signed value ${rangeWords(row)}, positive to the left)` : rangeWords(row)}`),
+        el('dt', {}, 'The model'), el('dd', {}, row.doc),
+        ...terms(row.doc, this.bodyRows).flatMap(([symbol, text]) => [el('dt', {}, symbol), el('dd', {}, text)])),
       el('button', { type: 'button', popovertarget: `${id}-info`, popovertargetaction: 'hide', class: 'close' }, 'Close'));
     const infoButton = el('button', { type: 'button', id: `${id}-about`, class: 'info', popovertarget: `${id}-info`, 'aria-label': `About ${words.name}: symbol, unit, the paper's name` }, 'i');
     const wrap = el('div', { class: 'slider', 'data-control': row.name },
@@ -166,6 +174,15 @@ export class ControlPanel {
 
   right() {
     return this.rightBox.checked;
+  }
+
+  /** A signed value as this control's slider would take it: on its step (away from 0 toward
+   * the nearest), within its range. */
+  snap(name, v) {
+    const input = this.inputs[name];
+    const step = Number(input.step);
+    const mag = Math.min(Number(input.max), Math.max(0, Math.round(Math.abs(v) / step) * step));
+    return mag === 0 ? 0 : Math.sign(v) * Number(mag.toFixed(6));
   }
 
   /** +1 or -1: the sign a turning control takes, from the turn direction and its box. */

@@ -8,15 +8,19 @@
 import init, { strategies as strategyTable, bodies as bodyTable, panelPlan } from '../../pkg/quadturn.js';
 import { makeGrid, parseKind, cellControls, cellText, controlsText, describe, toCsv, fmt, short, digitsFor } from './sweep-grid.js';
 import { SweepPool, POOL_SIZE } from './sweep-pool.js';
-import { Heatmap, curvatureRange, render } from './heatmap.js';
+import { rangesInWords } from '../controls/labels.js';
+import { Heatmap, curvatureRange, render, SHARED_SCALE, BAND_EDGES } from './heatmap.js';
 
 const $ = (id) => document.getElementById(id);
 const NO_CELL = 'No cell selected.';
+const MINUS = '\u2212';
 
 // The page's model instance (shared with main.js: init() returns the one instance) for the
 // strategies, the bodies and the panels' plans; the sweeps run in the workers' own instances.
 const ready = init().then(() => ({ table: strategyTable(), bodies: bodyTable() }));
 const MOUSE = 'mouse';
+const MOUSE_LENGTH = 10; // cm, Table 1's L
+const MOUSE_HEIGHT = 3; // cm, Table 1's H
 
 const heatmap = new Heatmap($('fig-heatmap'));
 const state = {
@@ -51,12 +55,19 @@ function drawSoon() {
   });
 }
 
+/** The colour scale now: shared by every panel of the body (SHARED_SCALE turns per body length)
+ * unless the form asks for the panel's own. */
+function range() {
+  const shared = state.grid && !$('fig-own-scale').checked ? SHARED_SCALE / (state.grid.body?.body.length ?? MOUSE_LENGTH) : null;
+  return curvatureRange(state.results, state.grid?.opposed, shared);
+}
+
 function draw() {
   const highlight = state.hover ?? (document.activeElement === heatmap.canvas ? state.cursor : null);
   heatmap.draw({
     grid: state.grid,
     results: state.results,
-    range: curvatureRange(state.results, state.grid?.opposed),
+    range: range(),
     highlight,
     contrast: contrast(),
     placeholder: 'Choose a strategy and a grid, then press Compute.',
@@ -64,13 +75,24 @@ function draw() {
 }
 
 /** The visible status line; `announce` also tells screen readers (progress would be too chatty). */
-function status(text, announce = true) {
+function status(message, announce = true) {
+  const text = rangesInWords(message);
   $('fig-status').textContent = text;
   if (announce) $('fig-announce').textContent = text;
 }
 
+/** The colour scale in words, for the caption. */
+function scaleText() {
+  const r = range();
+  if (!r) return '';
+  const top = fmt(r.hi, 2);
+  const span = r.diverging ? `${MINUS}${top} to +${top} /cm` : `0 to ${top} /cm`;
+  if (!r.shared) return ` Colour: steady turns only, this panel's own scale, ${span}.`;
+  return ` Colour: steady turns only, ${span}, the scale every panel of this body shares${r.widened ? ' (widened: a steady turn here lies beyond it)' : ''}.`;
+}
+
 function showCaption() {
-  const text = state.grid ? describe(state.grid, state.results) : '';
+  const text = state.grid ? `${describe(state.grid, state.results)}${scaleText()}` : '';
   $('fig-caption').textContent = text;
   $('fig-heatmap').setAttribute('aria-label', state.grid
     ? `Heatmap of the curvature over speed and intensity: ${text}`
@@ -131,6 +153,9 @@ async function compute() {
     }
     return;
   }
+  // The paper's band edges; for another body at the same Froude number (docs/MODEL.md point 14).
+  const froude = Math.sqrt((grid.body?.body.height ?? MOUSE_HEIGHT) / MOUSE_HEIGHT);
+  grid.bandEdges = BAND_EDGES.map((v) => (grid.body ? Number((v * froude).toFixed(1)) : v));
   stop();
   const run = ++state.run;
   Object.assign(state, { grid, results: new Array(grid.n), done: 0, t0: performance.now(), running: true, hover: null });
@@ -199,12 +224,22 @@ function cancel() {
   if (hadFocus) $('fig-run').focus(); // the Cancel button is disabled now
 }
 
+/** What the figure says of a cell before anyone watches it: that it fell, or made no steady
+ * turn; '' for a steady turn. */
+function warning(r) {
+  if (!r) return 'This cell is not computed yet. ';
+  if (!r.stable) return `This cell fell in the protocol${Number.isFinite(r.failureTime) ? ` at t = ${fmt(r.failureTime, 1, 's')}` : ''}: the model will fall. `;
+  if (!r.steady) return 'This cell stood but made no steady turn: the model will not turn steadily. ';
+  return '';
+}
+let loadedWarning = '';
+
 /** What the live model took for a loaded cell, on the sliders' steps (from main.js). */
 document.addEventListener('quadturn-loaded', (e) => {
   if (!state.grid) return;
   const c = e.detail;
   const parts = [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`, ...state.grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}`)];
-  $('fig-loaded').textContent = `Loaded into the model, on the sliders' steps: ${parts.join(' · ')}.`;
+  $('fig-loaded').textContent = `${loadedWarning}Loaded into the model, on the sliders' steps: ${parts.join(' · ')}.`;
 });
 
 /** Load a cell's parameters into the live model (main.js listens). */
@@ -217,9 +252,12 @@ function load(cell) {
     return;
   }
   const detail = cellControls(state.grid, cell.col, cell.row);
-  $('fig-loaded').textContent = `Loaded into the model: ${controlsText(state.grid, cell.col, cell.row)}.`;
+  const r = state.results[cell.col]?.[cell.row];
+  loadedWarning = warning(r);
+  $('fig-loaded').textContent = `${loadedWarning}Loaded into the model: ${controlsText(state.grid, cell.col, cell.row)}.`;
   // main.js answers with 'quadturn-loaded' and what the sliders took (they snap to their steps).
   document.dispatchEvent(new CustomEvent('quadturn-load', { detail }));
+  $('fig-watch').textContent = !r || r.steady ? 'Watch it walk' : r.stable ? 'Watch it walk (no steady turn)' : 'Watch it fall';
   $('fig-watch').hidden = false;
 }
 
@@ -275,7 +313,7 @@ function exportPng() {
   const extra = Math.ceil(lines.length * font * 1.35 + 14);
   c.width = Math.round(w * dpr);
   c.height = Math.round((h + extra) * dpr);
-  const view = { grid: state.grid, results: state.results, range: curvatureRange(state.results, state.grid.opposed), highlight: null, contrast: contrast() };
+  const view = { grid: state.grid, results: state.results, range: range(), highlight: null, contrast: contrast() };
   render(ctx, w, h + extra, dpr, { ...view, grid: null, placeholder: '' }); // the background all over
   render(ctx, w, h, dpr, view);
   ctx.font = `${font}px system-ui, sans-serif`;
@@ -296,6 +334,10 @@ function kindChanged() {
   $('fig-s').disabled = !pair;
 }
 $('fig-kind').addEventListener('change', kindChanged);
+$('fig-own-scale').addEventListener('change', () => {
+  showCaption();
+  draw();
+});
 kindChanged();
 
 // The body: the axial shift keeps its share of the limb's reach D, the strategies' ranges and
@@ -351,6 +393,7 @@ ready.then(({ bodies, table }) => {
     Object.assign(state, { grid: null, results: [], done: 0, hover: null, cursor: null });
     $('fig-loaded').textContent = '';
     $('fig-watch').hidden = true;
+    loadedWarning = '';
     status('Not run yet.', false);
     showCaption();
     showCell(null);
@@ -385,8 +428,11 @@ canvas.addEventListener('pointerleave', () => {
   draw();
 });
 canvas.addEventListener('click', (e) => {
-  const cell = heatmap.cellAt(e.clientX, e.clientY);
-  if (!cell) return;
+  // The cell a mouse points at is the one read out and highlighted: that one is loaded, even
+  // when the click lands a hair across its edge. A tap has no hover: the cell under it.
+  const at = heatmap.cellAt(e.clientX, e.clientY);
+  const cell = (e.pointerType !== 'touch' && state.hover) || at;
+  if (!cell || !at) return;
   // A tap has no hover before it, and its focus chose the first cell: show the one tapped.
   state.cursor = cell;
   showCell(cell);

@@ -1,8 +1,10 @@
-// The figures' heatmap: one cell per run, coloured by curvature where the model walked on
+// The figures' heatmap: one cell per run, coloured by curvature where the model turned steadily
 // (viridis; for opposed strategies, whose net turn goes either way, a diverging map white at 0),
-// hatched where it fell, empty where not computed yet; speed and intensity axes, a colour
-// bar, and one highlighted cell. Drawn in CSS pixels on a devicePixelRatio-sized canvas; the same
-// function draws the PNG export.
+// grey with a dot where it stood but made no steady turn, hatched where it fell, empty where not
+// computed yet; speed and intensity axes (with the paper's 5 and 15 cm/s band edges marked at
+// any width), a colour bar, and one highlighted cell. The colour scale is one for every panel of
+// a body unless a panel's own is asked for, and comes from steady turns only. Drawn in CSS
+// pixels on a devicePixelRatio-sized canvas; the same function draws the PNG export.
 
 import { fitCanvas } from '../play/canvas.js';
 import { PALETTE } from '../play/draw.js';
@@ -11,9 +13,18 @@ import { intensityLabel } from './sweep-grid.js';
 
 const MINUS = '\u2212';
 const LOOK = {
-  normal: { font: 14, fell: '#ffffff', hatch: '#555555', hatchWidth: 1.5, highlight: '#e07800', halo: '#ffffff' },
-  contrast: { font: 18, fell: '#3a3a3a', hatch: '#ffffff', hatchWidth: 2, highlight: '#00e5ff', halo: '#000000' },
+  normal: { font: 14, fell: '#ffffff', hatch: '#555555', hatchWidth: 1.5, highlight: '#e07800', halo: '#ffffff', unsteady: '#c8c8cc', dot: '#1d1d1f', band: '#1d1d1f' },
+  contrast: { font: 18, fell: '#3a3a3a', hatch: '#ffffff', hatchWidth: 2, highlight: '#00e5ff', halo: '#000000', unsteady: '#6e6e6e', dot: '#ffffff', band: '#ffffff' },
 };
+/** The shared colour scale: 0 to this many turns per body length (curvature x L): 0.5 /cm for
+ * Table 1's mouse (L = 10 cm), above every steady turn of the regenerated figures (checked by
+ * tests/e2e/claims.test.mjs against docs/figures/maxima.csv) and of the bodies of
+ * docs/SCALING.md (4.0 /L at most), with room for a coarse grid's unconfirmed cells. A steady
+ * cell beyond it widens the scale, and the caption says so: a colour is never clamped. */
+export const SHARED_SCALE = 5;
+/** The paper's speed bands' edges (cm/s, Table 1's mouse): bending best below 5, lateral force
+ * from 5 to 15, lateral shift above 15. */
+export const BAND_EDGES = [5, 15];
 const HATCH_GAP = 7; // CSS px between hatch lines
 const BAR_STEPS = 96;
 
@@ -34,29 +45,37 @@ function tickText(v, step, signed = false) {
   return s.startsWith('-') ? s.replace(/^-/, MINUS) : `${signed ? '+' : ''}${s}`;
 }
 
+/** Is this cell a steady turn with a curvature (the one kind drawn in colour)? */
+const coloured = (r) => r.stable && r.steady && Number.isFinite(r.curvature);
+
 /**
- * The colour scale of the stable cells' curvature, or null: [min(0, lowest), max(0, highest)]
- * (viridis), or with `diverging`, ±the largest magnitude so that white is exactly 0.
+ * The colour scale of the steady cells' curvature, or null before any: [min(0, lowest),
+ * max(0, highest)] (viridis), or with `diverging`, ±the largest magnitude so that white is
+ * exactly 0. With `shared` (1/cm, the body's SHARED_SCALE / L) the scale is [0, shared] or
+ * ±shared, widened (`widened: true`) where a steady cell lies beyond it.
  */
-export function curvatureRange(results, diverging = false) {
+export function curvatureRange(results, diverging = false, shared = null) {
   let lo = Infinity;
   let hi = -Infinity;
   for (const column of results) {
     for (const r of column ?? []) {
-      if (!r.stable || !Number.isFinite(r.curvature)) continue;
+      if (!coloured(r)) continue;
       lo = Math.min(lo, r.curvature);
       hi = Math.max(hi, r.curvature);
     }
   }
-  if (hi === -Infinity) return null;
+  if (hi === -Infinity && !shared) return null;
+  const own = hi !== -Infinity;
   if (diverging) {
-    const m = Math.max(Math.abs(lo), Math.abs(hi), 1e-3);
-    return { lo: -m, hi: m, diverging: true };
+    const m = Math.max(own ? Math.max(Math.abs(lo), Math.abs(hi)) : 0, shared ?? 1e-3);
+    return { lo: -m, hi: m, diverging: true, shared: Boolean(shared), widened: Boolean(shared) && m > shared };
   }
-  lo = Math.min(0, lo);
-  hi = Math.max(0, hi);
+  // A straight cell's curvature of a few 1e-6 /cm below 0 is no reason to move the scale's 0.
+  const below = own && lo < -0.005 * (shared ?? Math.abs(hi)) ? lo : 0;
+  lo = Math.min(0, below);
+  hi = Math.max(0, own ? hi : 0, shared ?? 0);
   if (hi - lo < 1e-6) hi = lo + 1e-3;
-  return { lo, hi, diverging: false };
+  return { lo, hi, diverging: false, shared: Boolean(shared), widened: Boolean(shared) && (hi > shared || lo < 0) };
 }
 
 /** The colour of curvature k on a range from curvatureRange. */
@@ -64,13 +83,10 @@ export function curvatureColour(k, range) {
   return range.diverging ? diverging(k / range.hi) : viridis((k - range.lo) / (range.hi - range.lo));
 }
 
-/** Is this cell drawn in colour (a stable run with a curvature)? */
-const coloured = (r) => r.stable && Number.isFinite(r.curvature);
-
 /**
  * Draw the panel on ctx over w × h CSS px (dpr device px each). view: {grid, results, range,
  * highlight: {col, row} | null, contrast, placeholder}. Returns the plot area {x, y, w, h, n}
- * in CSS px, or null when there is no grid.
+ * in CSS px and the speed ticks labelled, or null when there is no grid.
  */
 export function render(ctx, w, h, dpr, view) {
   const P = view.contrast ? PALETTE.contrast : PALETTE.normal;
@@ -101,7 +117,7 @@ export function render(ctx, w, h, dpr, view) {
   const yLabels = yTicks.ticks.map((v) => tickText(v, yTicks.step));
   const yLabelW = Math.max(...yLabels.map((s) => ctx.measureText(s).width));
   const left = Math.ceil(6 + f * 1.3 + 8 + yLabelW + 8);
-  const barH = Math.max(20, ph - f * 2.6);
+  const barH = Math.max(20, ph - f * 3.4);
   const cTicks = range ? niceTicks(range.lo, range.hi, Math.max(2, Math.min(8, Math.round(barH / (f * 3))))) : null;
   const signed = Boolean(grid.opposed); // the net turn goes either way: signs on the bar
   const cLabels = cTicks ? cTicks.ticks.map((v) => tickText(v, cTicks.step, signed)) : [];
@@ -118,17 +134,19 @@ export function render(ctx, w, h, dpr, view) {
     return [x0, y0, snap(left + (col + 1) * cw) - x0, snap(top + ph - row * ch) - y0];
   };
 
-  // Cells: colour for stable runs (one pixel per cell, scaled up unsmoothed: cheap enough to
-  // redraw at every column), a hatch for falls, nothing for cells not computed yet.
+  // Cells: colour for steady turns, grey for runs that stood without one (one pixel per cell,
+  // scaled up unsmoothed: cheap enough to redraw at every column), a hatch for falls, nothing
+  // for cells not computed yet.
   const image = new ImageData(n, n);
   const fell = new Path2D();
   let anyFell = false;
+  const grey = [1, 3, 5].map((i) => parseInt(L.unsteady.slice(i, i + 2), 16));
   for (let col = 0; col < n; col++) {
     const column = view.results[col];
     if (!column) continue;
     column.forEach((r, row) => {
-      if (coloured(r)) {
-        const [red, green, blue] = curvatureColour(r.curvature, range);
+      if (coloured(r) || r.stable) {
+        const [red, green, blue] = coloured(r) ? curvatureColour(r.curvature, range) : grey;
         image.data.set([red, green, blue, 255], ((n - 1 - row) * n + col) * 4);
       } else {
         fell.rect(...cellRect(col, row));
@@ -141,13 +159,13 @@ export function render(ctx, w, h, dpr, view) {
   ctx.imageSmoothingEnabled = false;
   ctx.drawImage(cells, snap(left), snap(top), snap(left + pw) - snap(left), snap(top + ph) - snap(top));
   if (anyFell) hatch(ctx, fell, L, dpr);
-  // A dot on the cells that stood but are no steady turn (not gait-locked, or wandering): the
-  // figures count none of them (docs/MODEL.md point 13).
+  // A dot on the grey cells that stood but are no steady turn (not gait-locked, or wandering):
+  // the figures count none of them (docs/MODEL.md point 13).
   const dot = Math.max(1.5, Math.min(cw, ch) * 0.18);
-  ctx.fillStyle = P.text;
+  ctx.fillStyle = L.dot;
   for (let col = 0; col < n; col++) {
     (view.results[col] ?? []).forEach((r, row) => {
-      if (!coloured(r) || r.steady) return;
+      if (!r.stable || coloured(r)) return;
       const [x, y, cwPx, chPx] = cellRect(col, row);
       ctx.beginPath();
       ctx.arc(x + cwPx / 2, y + chPx / 2, dot, 0, 2 * Math.PI);
@@ -166,13 +184,36 @@ export function render(ctx, w, h, dpr, view) {
   const vLo = Math.max(0, (p0 - dp / 2) * grid.speedPerDyn);
   const vHi = (grid.propulsion[n - 1] + dp / 2) * grid.speedPerDyn;
   const xTicks = niceTicks(vLo, vHi, Math.max(2, Math.min(10, Math.round(pw / (f * 6)))));
-  ctx.fillStyle = P.text;
-  ctx.textAlign = 'center';
+  // The paper's band edges, at any width: dashed lines across the map, and their ticks first;
+  // the round ticks where their labels do not run into them.
+  const edges = (grid.bandEdges ?? []).filter((v) => v > vLo && v < vHi);
+  const labelW = (v, step) => ctx.measureText(tickText(v, step)).width;
+  const placed = edges.map((v) => ({ v, x: snap(xOf(v / grid.speedPerDyn)), step: Number.isInteger(v) ? 1 : 0.1 }));
   for (const v of xTicks.ticks) {
     const x = snap(xOf(v / grid.speedPerDyn));
     if (x < left - 0.5 || x > left + pw + 0.5) continue;
-    ctx.fillRect(x - 0.5, top + ph, 1, 6);
-    ctx.fillText(tickText(v, xTicks.step), x, top + ph + 8 + f * 0.6);
+    const w = labelW(v, xTicks.step);
+    if (placed.some((p) => Math.abs(p.x - x) < (w + labelW(p.v, p.step)) / 2 + f * 0.6)) continue;
+    placed.push({ v, x, step: xTicks.step });
+  }
+  ctx.save();
+  ctx.strokeStyle = L.band;
+  ctx.globalAlpha = 0.7;
+  ctx.setLineDash([5, 4]);
+  ctx.lineWidth = 1.5;
+  for (const v of edges) {
+    const x = snap(xOf(v / grid.speedPerDyn));
+    ctx.beginPath();
+    ctx.moveTo(x, top);
+    ctx.lineTo(x, top + ph);
+    ctx.stroke();
+  }
+  ctx.restore();
+  ctx.fillStyle = P.text;
+  ctx.textAlign = 'center';
+  for (const p of placed) {
+    ctx.fillRect(p.x - 0.5, top + ph, 1, 6);
+    ctx.fillText(tickText(p.v, p.step), p.x, top + ph + 8 + f * 0.6);
   }
   ctx.fillText(`speed (cm/s), ≈ ${Number(grid.speedPerDyn.toPrecision(3))} × propulsion (dyn)`, left + pw / 2, top + ph + 12 + f * 2.1);
 
@@ -220,10 +261,15 @@ export function render(ctx, w, h, dpr, view) {
   ctx.strokeStyle = P.text;
   ctx.strokeRect(bx - 0.5, ky - 0.5, barW + 1, f * 1.2 + 1);
   ctx.fillStyle = P.text;
-  ctx.fillText('unstable', bx + barW + 8, ky + f * 0.6);
+  ctx.fillText('fell', bx + barW + 8, ky + f * 0.6);
+  ctx.fillStyle = L.unsteady;
+  ctx.fillRect(bx, ky + f * 1.6, barW, f * 1.2);
+  ctx.strokeRect(bx - 0.5, ky + f * 1.6 - 0.5, barW + 1, f * 1.2 + 1);
+  ctx.fillStyle = L.dot;
   ctx.beginPath();
   ctx.arc(bx + barW / 2, ky + f * 2.2, Math.max(2, f * 0.22), 0, 2 * Math.PI);
   ctx.fill();
+  ctx.fillStyle = P.text;
   ctx.fillText('not steady', bx + barW + 8, ky + f * 2.2);
   ctx.save();
   ctx.translate(w - 6 - f * 0.6, top + barH / 2);
@@ -243,7 +289,7 @@ export function render(ctx, w, h, dpr, view) {
     ctx.strokeRect(x - 1.5, y - 1.5, cwPx + 3, chPx + 3);
     ctx.lineWidth = 1;
   }
-  return { x: left, y: top, w: pw, h: ph, n };
+  return { x: left, y: top, w: pw, h: ph, n, ticks: placed.map((p) => tickText(p.v, p.step)).sort((a, b) => a - b) };
 }
 
 const patterns = new WeakMap(); // ctx -> {key, pattern}
@@ -292,6 +338,7 @@ export class Heatmap {
     this.plot = render(this.ctx, w / dpr, h / dpr, dpr, view);
     const p = this.plot;
     this.canvas.dataset.plot = p ? [p.x, p.y, p.w, p.h].map((v) => v.toFixed(1)).join(' ') : '';
+    this.canvas.dataset.ticks = p ? p.ticks.join(' ') : '';
   }
 
   /** The cell {col, row} under a pointer at client coordinates, or null. */

@@ -149,12 +149,15 @@ export function cellText(grid, col, row, result) {
   parts.push(magnitudes);
   if (!result) {
     parts.push('curvature not computed yet');
-  } else if (result.stable) {
+  } else if (result.stable && result.steady) {
     const k = result.curvature;
     const radius = Number.isFinite(k) && Math.abs(k) > 1e-3 ? `, radius ${fmt(1 / Math.abs(k), 1, 'cm')}` : '';
     // No side for a curvature that shows as 0.0000.
     const turn = Number.isFinite(k) && Number(k.toFixed(4)) !== 0 ? ` (${side(k)} turn)` : '';
-    parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, result.steady ? 'a steady turn' : `stable, but no steady turn (${whyNotSteady(result)})`);
+    parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, 'a steady turn');
+  } else if (result.stable) {
+    // Its mean curvature is no turn's: said as measured, with no side and no radius.
+    parts.push(`mean curvature ${fmt(result.curvature, 4, '1/cm')}`, `stood, but no steady turn (${whyNotSteady(result)})`);
   } else {
     const why = (result.failure ?? 'unstable').replace(/_/g, ' ');
     const when = Number.isFinite(result.failureTime) ? ` at t = ${fmt(result.failureTime, 1, 's')}` : '';

@@ -7,6 +7,8 @@ import { drawBody, drawTrace } from './draw-animal.js';
 import { arrow, haloLabel, label, polyline } from './shapes.js';
 
 const VIEW_SPAN = 20; // cm shown across the shorter side when following the animal
+const FOLLOW_MARGIN = 26; // cm kept around both animals when following the model and its ghost: a body length and a label each side
+const SPAN_EASE = 0.02; // share of the difference a following view's span shrinks by per frame
 const PROPULSION_ARROW = 2.5; // cm: a force of F0 is drawn this long
 const MARGIN = 12; // cm kept around the COMs and the course in the whole-walk view: a body and its label
 const GHOST_ALPHA = 0.45;
@@ -45,31 +47,44 @@ export class Renderer {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
     this.L = layout;
-    this.options = { follow: true, forces: false, loads: false, contrast: false, propulsion: 330 };
+    this.options = { follow: true, forces: false, loads: false, contrast: false, propulsion: 330, inset: { top: 0, bottom: 0 } };
     this.fixedView = null;
+    this.followSpan = VIEW_SPAN; // cm: grows at once to keep a ghost in sight, shrinks slowly
     this.last = null; // the transform of the last drawing, for mapping pointer positions
   }
 
   set(options) {
     Object.assign(this.options, options);
-    if (!this.options.follow) this.fixedView = null;
+    if ('follow' in options && !this.options.follow) this.fixedView = null;
   }
 
   resetView() {
     this.fixedView = null;
+    this.followSpan = VIEW_SPAN;
   }
 
   /**
-   * World-to-canvas transform: follow the COM, or fit everything in `bounds` (the whole walk,
-   * the ghost, the course) in a fixed world view that grows and never shrinks (no jitter).
+   * World-to-canvas transform: follow the COM (and a ghost: both in sight, the span growing at
+   * once and shrinking slowly), or fit everything in `bounds` (the whole walk, the ghost, the
+   * course) in a fixed world view that grows and never shrinks (no jitter). Either way in the
+   * part of the canvas that `inset` (CSS px at the top and bottom) leaves free.
    */
-  transform(f, bounds) {
-    const { width: w, height: h } = this.canvas;
+  transform(f, bounds, ghost, dpr) {
+    const { width: w } = this.canvas;
+    const top = this.options.inset.top * dpr;
+    const h = Math.max(1, this.canvas.height - top - this.options.inset.bottom * dpr);
     const L = this.L;
     let cx = f[L.x];
     let cy = f[L.y];
     let span = VIEW_SPAN;
-    if (!this.options.follow) {
+    if (this.options.follow && ghost) {
+      const [gx, gy] = [ghost[L.x], ghost[L.y]];
+      cx = (cx + gx) / 2;
+      cy = (cy + gy) / 2;
+      const need = Math.max(VIEW_SPAN, (Math.abs(gx - f[L.x]) + FOLLOW_MARGIN) * Math.min(w, h) / w, (Math.abs(gy - f[L.y]) + FOLLOW_MARGIN) * Math.min(w, h) / h);
+      this.followSpan = need > this.followSpan ? need : this.followSpan - SPAN_EASE * (this.followSpan - need);
+      span = this.followSpan;
+    } else if (!this.options.follow) {
       const v = this.fixedView ?? { ...bounds };
       v.minX = Math.min(v.minX, bounds.minX); v.maxX = Math.max(v.maxX, bounds.maxX);
       v.minY = Math.min(v.minY, bounds.minY); v.maxY = Math.max(v.maxY, bounds.maxY);
@@ -79,7 +94,14 @@ export class Renderer {
       span = Math.max(VIEW_SPAN, (v.maxX - v.minX + 2 * MARGIN) * Math.min(w, h) / w, (v.maxY - v.minY + 2 * MARGIN) * Math.min(w, h) / h);
     }
     const scale = Math.min(w, h) / span; // px per cm
-    return { scale, ox: w / 2 - cx * scale, oy: h / 2 + cy * scale };
+    return { scale, ox: w / 2 - cx * scale, oy: top + h / 2 + cy * scale };
+  }
+
+  /** Canvas CSS px of world (x, y) in the last drawing, or null. */
+  toCss(x, y) {
+    if (!this.last) return null;
+    const { T, dpr } = this.last;
+    return { x: (T.ox + x * T.scale) / dpr, y: (T.oy - y * T.scale) / dpr };
   }
 
   /** World cm under a pointer at (clientX, clientY), through the last drawing's transform. */
@@ -109,7 +131,7 @@ export class Renderer {
     const L = this.L;
     const { width: w, height: h } = this.canvas;
     const { main, ghost, course } = scene;
-    const T = this.transform(main.frame, o.follow ? null : sceneBounds(L, scene));
+    const T = this.transform(main.frame, o.follow ? null : sceneBounds(L, scene), ghost?.frame ?? null, dpr);
     this.last = { T, dpr };
     const V = {
       X: (x) => T.ox + x * T.scale,
@@ -142,6 +164,8 @@ export class Renderer {
 
     if (scene.drag) this.drag(ctx, P, scene.drag, dpr);
     this.scaleBar(ctx, T, P, w, h, dpr);
+    // Where the ghost is drawn (CSS px), for those who check it stays in sight.
+    this.canvas.dataset.ghost = ghost ? [V.X(ghost.frame[L.x]) / dpr, V.Y(ghost.frame[L.y]) / dpr].map((v) => v.toFixed(1)).join(' ') : '';
   }
 
   /** The course: arena walls, the path to follow (dashed) and the goal (a ringed cross). */

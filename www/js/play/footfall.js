@@ -1,11 +1,12 @@
-// The scrolling footfall diagram: one row per limb (HR, HL, FR, FL from the top, as in the
-// paper's Fig. 11), stance black, swing in the limb's colour, over the last WINDOW seconds.
+// The scrolling footfall diagram: one row per limb (right hind, left hind, right fore, left fore
+// from the top, as in the paper's Fig. 11, named RH, LH, RF, LF as everywhere on the page),
+// stance black, swing in the limb's colour, over the last WINDOW seconds.
 
 import { PALETTE } from './draw.js';
 import { fitCanvas } from './canvas.js';
 
 const WINDOW = 6; // s shown
-const ROWS = [['RH', 'HR'], ['LH', 'HL'], ['RF', 'FR'], ['LF', 'FL']];
+const ROWS = ['RH', 'LH', 'RF', 'LF'];
 
 export class Footfalls {
   constructor(canvas) {
@@ -49,7 +50,7 @@ export class Footfalls {
     ctx.fillStyle = P.bg;
     ctx.fillRect(0, 0, w, h);
     ctx.font = `${Math.round((contrast ? 15 : 12) * dpr)}px system-ui, sans-serif`;
-    ROWS.forEach(([limb, label], r) => {
+    ROWS.forEach((limb, r) => {
       const y = 2 * dpr + r * rowH;
       ctx.fillStyle = P.limbs[limb]; // swing: the whole row, stance drawn over it
       ctx.fillRect(X(Math.max(t0, 0)), y + rowH * 0.15, X(now) - X(Math.max(t0, 0)), rowH * 0.7);
@@ -60,7 +61,7 @@ export class Footfalls {
         ctx.fillRect(X(Math.max(a, t0)), y + rowH * 0.15, X(end) - X(Math.max(a, t0)), rowH * 0.7);
       }
       ctx.fillStyle = P.text;
-      ctx.fillText(label, 4 * dpr, y + rowH * 0.65);
+      ctx.fillText(limb, 4 * dpr, y + rowH * 0.65);
     });
     // Time axis: a tick every second.
     ctx.fillStyle = P.text;

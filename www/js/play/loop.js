@@ -7,8 +7,8 @@ const SAMPLES = 120;
 
 export class Loop {
   /**
-   * @param {object} hooks advance(seconds) -> void, step() -> void, render() -> void,
-   *   onState(playing) -> void
+   * @param {object} hooks advance(seconds) -> void, step(stride) -> void (a frame, or with
+   *   `stride` one stride), render() -> void, onState(playing) -> void
    */
   constructor(hooks) {
     this.hooks = hooks;
@@ -51,10 +51,10 @@ export class Loop {
     this.acc = 0;
   }
 
-  /** One integration step, only while paused. */
-  step() {
+  /** One frame of simulated time (1/60 s), or with `stride` one stride; only while paused. */
+  step(stride = false) {
     if (this.playing) return;
-    this.hooks.step();
+    this.hooks.step(stride);
     this.hooks.render();
   }
 

@@ -4,19 +4,30 @@
 // the model from outside (a goal, a schedule, a ghost, pushes) comes in through `hooks`.
 //
 // Data flows one way: controls -> model (Simulation) -> state (frame views, readout) -> drawing.
+// What the measures say of the gait is the model's verdict (readout().state): the figures'
+// steady-turn rule, applied in the model, never here.
 
 import { PLAY_AREA_HTML } from './markup.js';
 import { StateViews } from '../../pkg/views.js';
 import { Loop } from './loop.js';
 import { Renderer } from './draw.js';
 import { Footfalls } from './footfall.js';
-import { Measures, stateText, fallWords } from './measures.js';
+import { Measures, stateText, fallWords, fallShort, verdictSpeech } from './measures.js';
 import { bindTools } from './tools.js';
 import { drawKey } from './key.js';
 import { ControlPanel } from '../controls/sliders.js';
 import { TURNING } from '../controls/labels.js';
 
 const READOUT_MS = 100;
+/** What one press of Step advances: a frame at 60 frames per second (s). */
+export const STEP_SECONDS = 1 / 60;
+/** Fewest milliseconds between two things the status line tells a screen reader. */
+const ANNOUNCE_MS = 4000;
+/** Simulated seconds of the page's own start a smaller turn must stand, off-screen, before
+ * "Turn less and reset" takes it. */
+const PROBE_SECONDS = 40;
+/** The fractions of the turn "Turn less and reset" tries, in order. */
+const BACKOFF = [0.5, 0.25, 0.125, 0.0625];
 const TOOL_TEXT = {
   goal: 'Goal tool: tap or click the view to send the animal there.',
   push: 'Push tool: drag on the view to push the body (Esc cancels a drag).',
@@ -35,24 +46,28 @@ export class PlayArea {
   /**
    * @param {HTMLElement} root an empty element to build the play area in
    * @param {object} o Simulation (the wasm class), memory (the wasm memory), layout
-   *   (frameLayout()), rows (controlTable()), start (controls to start from), shown (names of
+   *   (frameLayout()), rows (controlTable()), bodyRows (the body's rows of parameterTable(), to
+   *   define the symbols in the sliders' details), start (controls to start from), shown (names of
    *   the sliders to show), presets (presets() or null for none), footfall (bool), compact
    *   (bool: the play area alone in a small frame, as the page's embed and the <quadturn-sim>
    *   element show it: no presets, no footfall strip, the sliders beside the view), hooks:
-   *   { scene() -> {ghost, course}, advance(s), step(), readout(r), state(r) -> text|null,
+   *   { scene() -> {ghost, course}, advance(s) (also after a Step, with the seconds it took),
+   *     readout(r), state(r) -> text|null,
    *     reset() to stop what drives the model before a reset, stop() for the Stop button by
    *     locked sliders, changed(controls) after a change by hand, tap({x, y}) with the goal tool,
    *     pushDrag(g, cssPerCm) -> label, pushDrop(g, cssPerCm), toolChanged(tool) }
    */
   constructor(root, o) {
     this.root = root;
-    this.hooks = { scene: () => ({}), advance: noop, step: noop, readout: noop, state: () => null, reset: noop, stop: noop, changed: noop, tap: noop, pushDrag: () => '', pushDrop: noop, toolChanged: noop, ...o.hooks };
+    this.hooks = { scene: () => ({}), advance: noop, readout: noop, state: () => null, reset: noop, stop: noop, changed: noop, tap: noop, pushDrag: () => '', pushDrop: noop, toolChanged: noop, ...o.hooks };
     this.layout = o.layout;
     root.classList.add('play-area');
     root.classList.toggle('compact', Boolean(o.compact));
     root.innerHTML = PLAY_AREA_HTML;
     this.$ = (id) => root.querySelector(`#${id}`);
 
+    this.Simulation = o.Simulation;
+    this.compact = Boolean(o.compact);
     this.sim = new o.Simulation(o.start);
     this.views = new StateViews(o.memory, o.layout);
     this.renderer = new Renderer(this.$('view'), o.layout);
@@ -62,9 +77,11 @@ export class PlayArea {
     this.drag = null; // the push being dragged, for drawing its arrow
     this.fallen = false;
     this.locked = null; // null (manual) or the mode that drives the sliders
+    this.spoken = { key: null, at: -Infinity }; // the status line's last words, and when
 
     this.panel = new ControlPanel(root.querySelector('.pa-controls'), o.rows, {
       shown: o.shown,
+      bodyRows: o.bodyRows ?? [],
       onChange: (c) => this.changedByHand(c),
     });
     this.panel.set(o.start);
@@ -77,9 +94,13 @@ export class PlayArea {
         this.sim.advance(s);
         this.hooks.advance(s);
       },
-      step: () => {
-        this.sim.step();
-        this.hooks.step();
+      step: (stride) => {
+        if (this.sim.failed()) return;
+        let seconds = STEP_SECONDS;
+        if (stride) seconds = this.sim.advanceStride();
+        else this.sim.advance(seconds);
+        this.hooks.advance(seconds);
+        this.update();
       },
       render: () => this.render(),
       onState: (playing) => {
@@ -148,11 +169,12 @@ export class PlayArea {
     for (const name of MEASURES) this.$(`out-${name}`).closest('.m').hidden = !names.includes(name);
   }
 
-  /** Manual control from a reset with these controls. */
-  load(c) {
+  /** Manual control from a reset with these controls; `settled`: with the start-up run
+   * off-screen (Simulation.settle), so the gait is the settled one at once. */
+  load(c, { settled = false } = {}) {
     this.hooks.reset();
     this.setManual(c);
-    this.restart();
+    this.restart({ settled });
     this.clearPreset();
   }
 
@@ -165,9 +187,9 @@ export class PlayArea {
     select.addEventListener('change', () => {
       const p = list.find((x) => x.id === select.value);
       if (!p) return;
-      this.load(p.controls);
+      this.load(p.controls, { settled: true });
       select.value = p.id;
-      this.$('preset-description').textContent = p.description;
+      this.$('preset-description').textContent = `${p.description} Started from the settled gait: the start-up ran off-screen.`;
     });
   }
 
@@ -199,7 +221,7 @@ export class PlayArea {
 
   timeControls() {
     this.$('play').addEventListener('click', () => this.loop.toggle());
-    this.$('step').addEventListener('click', () => this.loop.step());
+    this.$('step').addEventListener('click', (e) => this.loop.step(e.shiftKey));
     this.$('reset').addEventListener('click', () => this.reset());
     this.$('speed').addEventListener('change', (e) => this.loop.setSpeed(Number(e.target.value)));
   }
@@ -209,13 +231,19 @@ export class PlayArea {
     this.$('speed').value = String(speed);
   }
 
-  /** Reset the model and what the play area keeps about its run. */
-  restart() {
-    this.sim.reset();
+  /** Reset the model and what the play area keeps about its run; `settled`: run its start-up
+   * off-screen first. */
+  restart({ settled = false } = {}) {
+    if (settled) this.sim.settle();
+    else this.sim.reset();
     this.footfalls.clear();
     this.renderer.resetView();
     this.fallen = false;
     this.$('failure').hidden = true;
+    this.$('backoff-text').hidden = true;
+    this.spoken = { key: null, at: -Infinity };
+    this.keepClear();
+    this.update();
     this.render();
   }
 
@@ -276,10 +304,22 @@ export class PlayArea {
     drawKey(this.$('key'), on);
   }
 
-  /** A message on the view (a bad link, say), until closed; '' removes it. */
+  /** A message on the view (a bad link, a goal that could not start), until closed; ''
+   * removes it. */
   notice(text) {
     this.$('url-message').textContent = text;
     this.$('notice').hidden = !text;
+    this.keepClear();
+  }
+
+  /** The messages on the view (a notice, a fall) sit at its foot; the drawing keeps the
+   * animal in the part above them, so that nothing covers it. */
+  keepClear() {
+    const box = this.$('messages');
+    const shown = [...box.children].some((c) => !c.hidden);
+    const stage = this.$('view').getBoundingClientRect();
+    const inset = shown ? Math.max(0, stage.bottom - box.getBoundingClientRect().top) : 0;
+    this.renderer.set({ inset: { top: 0, bottom: inset } });
   }
 
   // ---------------------------------------------------------------- tools on the view
@@ -325,10 +365,38 @@ export class PlayArea {
     this.$('recover-backoff').addEventListener('click', () => {
       this.hooks.reset();
       const c = this.panel.values();
-      for (const name of TURNING) c[name] /= 2;
-      this.setManual(c);
+      const { controls, fraction } = this.turnLess(c);
+      this.setManual(controls);
       this.restart();
+      this.$('backoff-text').textContent = fraction
+        ? `The turn is down to ${fraction === 0.5 ? 'half' : `1/${1 / fraction}`} of what fell: that walked through a trial run of ${PROBE_SECONDS} s.`
+        : `Even 1/${1 / BACKOFF[BACKOFF.length - 1]} of the turn fell in a trial run: the turn is off.`;
+      this.$('backoff-text').hidden = false;
     });
+  }
+
+  /** The largest of the BACKOFF fractions of the turn (on the sliders' steps) that stands
+   * through PROBE_SECONDS of the page's start in a trial run off-screen, or no turn at all. */
+  turnLess(c) {
+    for (const fraction of BACKOFF) {
+      const smaller = { ...c };
+      for (const name of TURNING) smaller[name] = this.panel.snap(name, c[name] * fraction);
+      if (TURNING.every((n) => smaller[n] === 0)) break;
+      if (this.stands(smaller)) return { controls: smaller, fraction };
+    }
+    return { controls: { ...c, ...Object.fromEntries(TURNING.map((n) => [n, 0])) }, fraction: 0 };
+  }
+
+  /** Whether a run of these controls from the page's start stands for PROBE_SECONDS. */
+  stands(controls) {
+    const params = this.sim.params();
+    const probe = new this.Simulation({ ...params, controls: { ...params.controls, ...controls } });
+    try {
+      for (let t = 0; t < PROBE_SECONDS && !probe.failed(); t++) probe.advance(1);
+      return !probe.failed();
+    } finally {
+      probe.free();
+    }
   }
 
   // ---------------------------------------------------------------- the readout, a few times a second
@@ -343,12 +411,28 @@ export class PlayArea {
       this.handBack();
     }
     this.measures.show(r, this.pose(), this.hooks.state(r) ?? stateText(r));
+    if (this.fallen || !this.$('notice').hidden) this.keepClear(); // the window may have changed
+    this.announce(r);
     this.hooks.readout(r);
     if (r.failure && !this.fallen) {
       this.fallen = true;
-      this.$('failure-text').textContent = `Fell at t = ${r.failure.time.toFixed(2)} s: ${fallWords(r.failure)}.`;
+      // Told once, here, beside the animal; in a small frame only the reason's first words.
+      const why = this.compact ? fallShort(r.failure) : fallWords(r.failure);
+      this.$('failure-text').textContent = `Fell at t = ${r.failure.time.toFixed(2)} s: ${why}.`;
       this.$('failure').hidden = false;
+      this.keepClear();
     }
+  }
+
+  /** The status line: the verdict when it changes, at most every ANNOUNCE_MS (a fall is told by
+   * the fall's own alert, a goal or a sequence by its panel). */
+  announce(r) {
+    const speech = r.mode === 'manual' ? verdictSpeech(r) : null;
+    const key = speech && `${r.state}/${r.unsteady}`;
+    const now = performance.now();
+    if (!speech || key === this.spoken.key || now - this.spoken.at < ANNOUNCE_MS) return;
+    this.spoken = { key, at: now };
+    this.$('announce-state').textContent = speech;
   }
 
   // ---------------------------------------------------------------- everything back

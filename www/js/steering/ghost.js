@@ -1,16 +1,18 @@
 // The ghost: a copy of the live model forked at one moment (Simulation.fork), then run side by
-// side with its own controls or its own goal policy, drawn faded on the same canvas. It steps
-// in the same loop as the model, so both see the same simulated time.
+// side with its own controls or its own goal policy, drawn faded on the same canvas; or, for
+// the Tour's comparisons, a model of other controls from the settled start, at the live
+// model's time. It steps in the same loop as the model, so both see the same simulated time.
 
 import { StateViews } from '../../pkg/views.js';
-import { CONTROL_WORDS } from '../controls/labels.js';
+import { CONTROL_WORDS, rangesInWords } from '../controls/labels.js';
+import { verdictText, fallWords } from '../play/measures.js';
 
 
 export class Ghost {
   /**
-   * @param {object} o memory, layout, rows (the controls' table rows), policies; getSim() ->
-   *   the live Simulation; steer (the SteerPanel, for the live goal); onChange() when the
-   *   ghost appears or goes
+   * @param {object} o Simulation (the wasm class), memory, layout, rows (the controls' table
+   *   rows), policies; getSim() -> the live Simulation; steer (the SteerPanel, for the live
+   *   goal); onChange() when the ghost appears or goes
    */
   constructor(root, o) {
     Object.assign(this, o);
@@ -80,12 +82,38 @@ export class Ghost {
       this.remove();
       return;
     }
-    const applied = main.readout().applied;
-    for (const row of this.rows) this.inputs[row.name].value = String(+applied[row.name].toFixed(3));
+    this.fill(main.readout().applied);
     const goal = policy || (spec && spec.policy);
     this.label = goal ? `ghost: ${this.steer.policyName(goal)}` : 'ghost';
     this.onChange();
     this.show();
+  }
+
+  /**
+   * A ghost of these controls (by name; the others the live model's) from the settled start
+   * (Simulation.settle), run to the live model's time or the live model run on to the ghost's,
+   * so that both go on from one moment; `label` names it on the view.
+   */
+  startSettled(controls, label) {
+    this.remove();
+    const main = this.getSim();
+    const params = main.params();
+    this.sim = new this.Simulation({ ...params, controls: { ...params.controls, ...controls } });
+    this.sim.settle(main.time());
+    while (main.time() < this.sim.time() - 1e-9 && !main.failed()) main.advance(Math.min(1, this.sim.time() - main.time()));
+    this.fill(this.sim.readout().applied);
+    this.label = label;
+    this.onChange();
+    this.show();
+  }
+
+  /** The ghost's readout, or null without a ghost. */
+  readout() {
+    return this.sim ? this.sim.readout() : null;
+  }
+
+  fill(controls) {
+    for (const row of this.rows) this.inputs[row.name].value = String(+controls[row.name].toFixed(3));
   }
 
   apply() {
@@ -116,19 +144,17 @@ export class Ghost {
     this.show();
   }
 
-  /** No ghost, and its policy back to the model's (Reset all). */
+  /** No ghost, its policy back to the model's and its fields empty (Reset all). */
   clear() {
     this.remove();
     this.$('ghost-policy').value = '';
+    this.$('ghost-form').reset();
     this.message('');
   }
 
+  /** Run on with the live model (any number of seconds: a stride's Step can be several). */
   advance(seconds) {
-    if (this.sim) this.sim.advance(seconds);
-  }
-
-  step() {
-    if (this.sim) this.sim.step();
+    for (let left = seconds; this.sim && left > 1e-12; left -= 1) this.sim.advance(Math.min(1, left));
   }
 
   /** What the renderer needs to draw the ghost, or null. */
@@ -138,7 +164,7 @@ export class Ghost {
   }
 
   message(text) {
-    this.$('ghost-message').textContent = text;
+    this.$('ghost-message').textContent = rangesInWords(text);
     this.$('ghost-message').hidden = !text;
   }
 
@@ -154,12 +180,13 @@ export class Ghost {
     this.$('ghost-apply').disabled = driven;
     // A value that rounds to zero reads 0, not -0.000.
     const num = (x, d, unit) => (x === null || x === undefined ? '–' : `${(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x).toFixed(d)} ${unit}`);
-    let text = `running: t = ${r.t.toFixed(2)} s, speed ${num(r.speed, 2, 'cm/s')}, curvature ${num(r.curvature, 3, '/cm')}`;
+    const verdict = verdictText(r);
+    let text = `running: t = ${r.t.toFixed(2)} s, speed ${num(r.speed, 2, 'cm/s')}, ${verdict.charAt(0).toLowerCase()}${verdict.slice(1)}`;
     if (s) {
       text += `, ${s.configurationName}, progress ${(100 * s.progress).toFixed(0)} %`;
       if (s.reached) text += `, goal reached in ${s.timeToGoal.toFixed(1)} s (path error ${s.pathErrorRms.toFixed(2)} cm RMS)`;
     }
-    if (r.failure) text = `fell at t = ${r.failure.time.toFixed(2)} s: ${r.failure.text}`;
+    if (r.failure) text = `fell at t = ${r.failure.time.toFixed(2)} s: ${fallWords(r.failure)}`;
     this.status(text);
   }
 

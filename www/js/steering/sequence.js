@@ -2,6 +2,7 @@
 // n-th touchdown (Simulation.setSchedule), edited as JSON, run from a reset, and followed as
 // its steps are applied. The schedule's timing is the model's; this module asks and shows.
 
+import { rangesInWords } from '../controls/labels.js';
 
 function setText(set) {
   return Object.entries(set ?? {}).map(([k, v]) => `${k} ${v}`).join(', ');
@@ -111,7 +112,7 @@ export class SequencePanel {
   }
 
   error(text) {
-    this.$('seq-error').textContent = text;
+    this.$('seq-error').textContent = rangesInWords(text);
     this.$('seq-error').hidden = !text;
   }
 

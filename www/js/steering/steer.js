@@ -5,7 +5,8 @@
 // (Simulation.setGoal); this module only asks and shows. It looks things up in its own root.
 
 import { tagColour } from '../play/draw.js';
-import { fmt } from '../play/measures.js';
+import { fmt, verdictText } from '../play/measures.js';
+import { rangesInWords } from '../controls/labels.js';
 
 /** A number from a field, or an error naming the field. */
 function number(input, name) {
@@ -21,7 +22,8 @@ export class SteerPanel {
    * @param {object} o courses, policies, configurations (the model's lists); getSim();
    *   pose() -> {x, y, yaw} of the live model; propulsion() -> the propulsion slider's value;
    *   contrast() -> bool; onStart() once a goal is set (the model has ended any schedule);
-   *   onActive(bool) when the controller takes over or hands back
+   *   onActive(bool) when the controller takes over or hands back; notice(text) puts a
+   *   message on the view ('' takes it away), where a goal tapped on the view is refused
    */
   constructor(root, o) {
     Object.assign(this, o);
@@ -32,6 +34,7 @@ export class SteerPanel {
     this.coloured = false; // the trace holds controller colours (until a reset)
     this.cruiseEdited = false;
     this.defaults = {};
+    this.notice ??= () => {};
 
     for (const c of this.courses) this.$('steer-course').append(new Option(c.name, c.id));
     for (const p of this.policies) this.$('steer-policy').append(new Option(p.name, p.id));
@@ -47,6 +50,10 @@ export class SteerPanel {
       this.start();
     });
     this.$('steer-stop').addEventListener('click', () => this.stop());
+    this.$('steer-new').addEventListener('click', () => {
+      this.setUp(true);
+      this.$('steer-course').focus();
+    });
     this.showCourse();
     this.showPolicy();
     this.setCruiseDefault(this.propulsion());
@@ -126,13 +133,40 @@ export class SteerPanel {
 
   setGoal(goal) {
     const sim = this.getSim();
-    if (sim.failed()) throw new Error('The model has fallen: reset it before giving it a goal');
+    if (sim.failed()) throw new Error('the model has fallen: reset it before giving it a goal');
     sim.setGoal(goal); // throws with the bad field, value and range; ends a schedule
     this.onStart();
     this.spec = goal;
     this.afterSet();
     this.error('');
+    this.setUp(false);
     this.onActive(true);
+  }
+
+  /**
+   * The panel either sets a goal up (the form) or follows one (what it is, the controller's
+   * status and the trace's colours): never both, so the panel is no taller during a goal than
+   * before it (a tablet's page keeps its height).
+   */
+  setUp(on) {
+    this.$('steer-setup').hidden = !on;
+    this.$('steer-start').hidden = !on;
+    this.$('steer-new').hidden = on;
+    this.$('steer-summary').hidden = on;
+    if (on) {
+      this.$('steer-status').hidden = true;
+      this.$('steer-legend-box').hidden = true;
+      this.announce('');
+    } else if (this.spec) {
+      this.$('steer-summary').textContent = this.summary(this.spec);
+    }
+  }
+
+  /** The goal in words: "Circle of 10 cm radius, Best configuration, cruise 330 dyn". */
+  summary(goal) {
+    const course = this.courses.find((c) => c.id === goal.course)?.name ?? goal.course;
+    const where = goal.course === 'point' ? ' (a point)' : goal.radius ? ` of ${goal.radius} cm radius` : '';
+    return `Following: ${course}${where}, ${this.policyName(goal.policy)}, cruise leg force ${goal.cruise} dyn${goal.adaptSpeed ? ', slowing for sharp turns' : ''}.`;
   }
 
   /** The model has (again) taken the goal in `spec`. */
@@ -153,6 +187,8 @@ export class SteerPanel {
     if (!ending) this.coursePath = null;
     this.done = ending;
     this.$('steer-stop').disabled = true;
+    // Stopped by hand: back to setting one up. Ended by itself: its outcome stays in view.
+    if (!ending) this.setUp(true);
     this.onActive(false);
   }
 
@@ -164,11 +200,17 @@ export class SteerPanel {
     this.coloured = false; // a new trace, without a controller's colours
     this.announce('');
     this.show(null);
+    this.setUp(true);
   }
 
-  error(text) {
+  /** A goal that could not start: said in the panel and on the view, where a tap set it. */
+  error(message) {
+    const text = rangesInWords(message);
     this.$('steer-error').textContent = text;
     this.$('steer-error').hidden = !text;
+    if (text) this.notice(`No goal: ${text}.`);
+    else if (this.noticed) this.notice('');
+    this.noticed = Boolean(text);
   }
 
   announce(text) {
@@ -182,10 +224,11 @@ export class SteerPanel {
     const s = this.getSim().steerStatus();
     this.show(s);
     if (s && s.finished) {
-      const errors = `path error ${fmt(s.pathErrorRms, 2, 'cm')} RMS, ${fmt(s.pathErrorMax, 2, 'cm')} at most`;
+      // A point has no path to follow, so no path error.
+      const errors = Number.isFinite(s.pathErrorRms) ? `: path error ${fmt(s.pathErrorRms, 2, 'cm')} RMS, ${fmt(s.pathErrorMax, 2, 'cm')} at most` : '';
       const text = s.reached
-        ? `Goal reached in ${fmt(s.timeToGoal, 1, 's')} with ${this.policyName(s.policy)}: ${errors}. The sliders are yours again.`
-        : `The course ended after ${fmt(s.elapsed, 1, 's')} without reaching the goal (${(100 * s.progress).toFixed(0)} % done): ${errors}. The sliders are yours again.`;
+        ? `Goal reached in ${fmt(s.timeToGoal, 1, 's')} with ${this.policyName(s.policy)}${errors}. The sliders are yours again.`
+        : `The course ended after ${fmt(s.elapsed, 1, 's')} without reaching the goal (${(100 * s.progress).toFixed(0)} % done)${errors}. The sliders are yours again.`;
       this.announce(text);
       this.stop(s.reached ? `goal reached in ${fmt(s.timeToGoal, 1, 's')}` : 'the course ended before the goal');
     }
@@ -198,7 +241,7 @@ export class SteerPanel {
       const s = this.getSim().steerStatus();
       return s ? `To the goal, ${(100 * s.progress).toFixed(0)} %: ${s.configurationName}` : null;
     }
-    return this.done ? `Walking (${this.done})` : null;
+    return this.done ? `${verdictText(r)} (${this.done})` : null;
   }
 
   policyName(id) {
@@ -208,7 +251,7 @@ export class SteerPanel {
   show(s) {
     if (!s) {
       this.$('steer-status').hidden = true;
-      this.$('steer-legend-box').hidden = !this.coloured;
+      this.$('steer-legend-box').hidden = !this.coloured || !this.$('steer-setup').hidden;
       return;
     }
     this.$('steer-status').hidden = false;
@@ -219,11 +262,12 @@ export class SteerPanel {
     };
     set('steer-config', s.fell ? 'fell' : s.configurationName);
     set('steer-curvature', fmt(s.desiredCurvature, 3, '/cm'));
-    set('steer-progress', `${(100 * s.progress).toFixed(0)} %`);
-    this.$('steer-progress-bar').value = s.progress;
-    set('steer-path-error', fmt(s.pathError, 2, 'cm'));
+    // Reached is all of the course, whatever share of its length was walked to get there.
+    set('steer-progress', s.reached ? 'reached' : `${(100 * s.progress).toFixed(0)} %`);
+    this.$('steer-progress-bar').value = s.reached ? 1 : s.progress;
+    set('steer-path-error', Number.isFinite(s.pathError) ? fmt(s.pathError, 2, 'cm') : 'no path (a point)');
     set('steer-time', s.reached ? fmt(s.timeToGoal, 2, 's') : `– (${fmt(s.elapsed, 1, 's')} so far)`);
-    set('steer-path-rms', `${fmt(s.pathErrorRms, 2, 'cm')} / ${fmt(s.pathErrorMax, 2, 'cm')}`);
+    set('steer-path-rms', Number.isFinite(s.pathErrorRms) ? `${fmt(s.pathErrorRms, 2, 'cm')} / ${fmt(s.pathErrorMax, 2, 'cm')}` : 'no path (a point)');
     for (const li of this.$('steer-legend').children) li.classList.toggle('now', Number(li.dataset.tag) === s.tag);
   }
 
@@ -243,9 +287,11 @@ export class SteerPanel {
     }
   }
 
-  /** The form's first values again (Reset all). */
+  /** The form's first values again (Reset all): the markup's, the policy the page starts
+   * with, and the cruise following the leg force again. */
   resetForm() {
     this.beforeReset();
+    this.$('steer-form').reset();
     this.$('steer-course').value = this.defaults.course;
     this.$('steer-policy').value = this.defaults.policy;
     for (const id of ['steer-ahead', 'steer-left']) this.$(id).value = this.defaults[id];
