@@ -10,12 +10,15 @@ use crate::model::protocol::{self, estimated_stride_period, Protocol};
 use serde::Serialize;
 
 /// Controls for an interactive run. The start follows the protocol: straight walking through
-/// the warm-up, then the turning asymmetry ramped in. After that, every change of the target
-/// is slewed: each control moves toward it at most its whole range per `SLEW_TIME`, so a
-/// slider dragged end to end does not hit the model as a step.
+/// the warm-up, then the turning asymmetry ramped in. Every change of the target is slewed,
+/// during the start too: each control moves toward it at most its whole range per
+/// `SLEW_TIME`, so a slider dragged end to end does not hit the model as a step.
 #[derive(Clone, Copy, Debug)]
 pub struct Steering {
     target: Controls,
+    /// The controls slewed toward the target; applied as they are after the start, with the
+    /// start's asymmetry gain during it.
+    base: Controls,
     applied: Controls,
     start: Protocol,
     /// Seconds for each control (in TABLE order) to cross its whole range.
@@ -45,6 +48,7 @@ impl Steering {
     fn with_start(params: &Params, start: Protocol) -> Steering {
         Steering {
             target: params.controls,
+            base: params.controls,
             applied: params.controls.with_asymmetry_gain(0.0),
             start,
             slew_time: [SLEW_TIME; 5],
@@ -65,6 +69,7 @@ impl Steering {
             self.changed_at = t;
         }
         self.target = controls;
+        self.base = controls;
         self.applied = controls;
     }
 
@@ -104,19 +109,20 @@ impl Steering {
     /// The controls to apply at time `t`, `dt` seconds after the previous call.
     pub fn update(&mut self, t: f64, dt: f64) -> Controls {
         let before = self.applied;
-        if t < self.start_end() {
-            // The start: propulsion and axial shift at once, the asymmetry on the protocol's ramp.
-            self.applied = self.target.with_asymmetry_gain(self.start.gain(t));
-        } else {
-            let mut p = Params { controls: self.applied, ..Params::default() };
+        if self.base != self.target {
+            let mut p = Params { controls: self.base, ..Params::default() };
             let goal = Params { controls: self.target, ..Params::default() };
             for (s, slew) in TABLE.iter().filter(|s| s.group == Group::Controls).zip(self.slew_time) {
                 let (now, goal) = (p.get(s.id), goal.get(s.id));
                 let max_step = (s.max - s.min) * dt / slew;
                 p.set(s.id, now + (goal - now).clamp(-max_step, max_step));
             }
-            self.applied = p.controls;
+            self.base = p.controls;
         }
+        // The start: the asymmetry on the protocol's ramp (a change of the target during it
+        // slewed as after it: one near the ramp's end once stepped the lateral shift by 0.37 cm
+        // at 850 dyn, and the model fell).
+        self.applied = if t < self.start_end() { self.base.with_asymmetry_gain(self.start.gain(t)) } else { self.base };
         if self.applied != before {
             self.changed_at = t + dt;
         }
@@ -308,6 +314,33 @@ mod tests {
         assert_eq!(last, -2.0);
         // It got there 2.5 / (4 / SLEW_TIME) = 2.5 s after the jump, and has not moved since.
         assert!((s.changed_at() - (end + 0.1 + 2.5)).abs() < 0.03, "{}", s.changed_at());
+    }
+
+    #[test]
+    fn a_change_of_the_target_during_the_start_is_slewed_too() {
+        let p = Params {
+            controls: Controls { propulsion: 850.0, lateral_force: 50.0, axial_shift: 0.6, ..Controls::default() },
+            ..Params::default()
+        };
+        let mut s = Steering::new(&p);
+        let (end, dt) = (s.start_end(), 0.01);
+        let mut t = 0.0;
+        while t < 0.9 * end {
+            s.update(t, dt);
+            t += dt;
+        }
+        s.set_target(Controls { lateral_shift: 0.4, ..p.controls });
+        let range = TABLE.iter().find(|r| r.name == "lateral-shift").map(|r| r.max - r.min).unwrap();
+        let mut last = s.applied().lateral_shift;
+        while t < end + 2.0 {
+            let now = s.update(t, dt).lateral_shift;
+            // The slew's step, and the ramp's own growth of what has been slewed in so far.
+            let ramp = 0.4 * (s.start.gain(t) - s.start.gain(t - dt));
+            assert!(now - last <= range * dt / SLEW_TIME + ramp + 1e-12, "a step of {} at t = {t}", now - last);
+            last = now;
+            t += dt;
+        }
+        assert_eq!(last, 0.4);
     }
 
     #[test]

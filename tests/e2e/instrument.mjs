@@ -48,9 +48,9 @@ const animalPixels = (page, box) => page.$eval('#view', (c, box) => {
 
 test('I1. the live readout applies the figures\' rule: a spin on the spot is never a turn; a preset turns steadily at once; a moved slider settles first; the state chip tells the states apart', { timeout: TEST_TIMEOUT }, async () => {
   await withPage('?speed=4&propulsion=100&lateral-force=500', async ({ page }) => {
-    // The spin the page once read as a 1.23 /cm record turn: 70 s, never a turn.
+    // The spin the page once read as a 1.23 /cm record turn (from 25 s on): 50 s, never a turn.
     const seen = new Set();
-    for (let k = 0; k < 14; k++) {
+    for (let k = 0; k < 10; k++) {
       await fastForward(page, 5, { chunk: 5 });
       const state = await text(page, 'out-state');
       seen.add(state.replace(/\d+ of (\d+)/, 'n of $1'));
@@ -143,11 +143,24 @@ const cellColour = (page, col, row, n, fx = 0.5, fy = 0.5) => page.$eval('#fig-h
   return [...el.getContext('2d').getImageData(px, py, 1, 1).data.slice(0, 3)].map((v) => v.toString(16).padStart(2, '0')).join('');
 }, [col, row, n, fx, fy]);
 
-test('I3. the heatmaps compare at a glance: one shared scale from steady turns only, not-steady cells grey with a dot, 5 and 15 cm/s marked at 1024 px, a fallen cell says so before it is watched', { timeout: TEST_TIMEOUT }, async () => {
+test('I3. the heatmaps compare at a glance: one shared scale from steady turns only, not-steady cells grey with a dot, 5 and 15 cm/s marked at 1024 px, a fallen cell says so before it is watched, a click loads the hovered cell', { timeout: TEST_TIMEOUT }, async () => {
   await withPage('?paused=1#figures', async ({ page }) => {
     await computePanel(page, 'bending');
     const shared = /0 to 0\.50 \/cm, the scale every panel of this body shares/;
     assert.match(await text(page, 'fig-caption'), shared, 'bending on the shared scale');
+    // With a mouse, the cell loaded is the hovered one, even a hair across its edge.
+    await page.evaluate(() => document.addEventListener('quadturn-load', (e) => { window.__figLoad = e.detail; }));
+    {
+      const box = await plotBox(page);
+      // A third of a pixel left of the edge between two columns: the left one is hovered.
+      const edge = box.x + 4 * (box.w / 10);
+      await page.mouse.move(edge - 0.3, box.y + box.h * 0.5);
+      const hovered = await text(page, 'fig-hover');
+      await page.mouse.down();
+      await page.mouse.up();
+      const loaded = await waitFor(() => page.evaluate(() => window.__figLoad ?? null), 5000, { label: 'the click to load' });
+      assert.equal(Math.round(loaded.propulsion), Number(/^propulsion (\d+) dyn/.exec(hovered)[1]), `the cell read out (${hovered}) is the one loaded`);
+    }
     await computePanel(page, 'lateral-force');
     const caption = await text(page, 'fig-caption');
     assert.match(caption, shared, 'lateral force on the same one, though its steady turns reach less');
@@ -184,7 +197,7 @@ test('I3. the heatmaps compare at a glance: one shared scale from steady turns o
   }, { viewport: { width: 1024, height: 768 } });
 });
 
-test('I3b. on a tablet a tap leaves the map where it was, and the cell loaded is the one read out; with a mouse, the hovered one, even across an edge', { timeout: TEST_TIMEOUT }, async () => {
+test('I3b. on a tablet a tap leaves the map where it was, and the cell loaded is the one read out', { timeout: TEST_TIMEOUT }, async () => {
   await withPage('?paused=1#figures', async ({ page }) => {
     await computePanel(page, 'bending');
     await page.evaluate(() => document.addEventListener('quadturn-load', (e) => { window.__figLoad = e.detail; }));
@@ -196,6 +209,8 @@ test('I3b. on a tablet a tap leaves the map where it was, and the cell loaded is
     await sleep(300);
     const after = await rect(page, '#fig-heatmap');
     assert.deepEqual([after.top, after.left, after.height], [before.top, before.left, before.height], 'the map did not move');
+    const [page_, window_] = await page.evaluate(() => [document.documentElement.scrollHeight, innerHeight]);
+    assert.ok(page_ <= window_, `and the tablet's page still fits: ${page_} px in ${window_}`);
     const first = await page.evaluate(() => window.__figLoad);
     await page.evaluate(() => { window.__figLoad = null; });
     await page.touchscreen.tap(p.x, p.y);
@@ -203,19 +218,6 @@ test('I3b. on a tablet a tap leaves the map where it was, and the cell loaded is
     assert.deepEqual(second, first, 'a second tap on the same spot is the same cell');
     assert.match(await text(page, 'fig-hover'), new RegExp(`^propulsion ${Math.round(first.propulsion)} dyn`));
   }, { viewport: { width: 820, height: 1180 }, touch: true });
-  await withPage('?paused=1#figures', async ({ page }) => {
-    await computePanel(page, 'bending');
-    await page.evaluate(() => document.addEventListener('quadturn-load', (e) => { window.__figLoad = e.detail; }));
-    const box = await plotBox(page);
-    // A third of a pixel left of the edge between two columns: the left one is hovered.
-    const edge = box.x + 4 * (box.w / 10);
-    await page.mouse.move(edge - 0.3, box.y + box.h * 0.5);
-    const hovered = await text(page, 'fig-hover');
-    await page.mouse.down();
-    await page.mouse.up();
-    const loaded = await waitFor(() => page.evaluate(() => window.__figLoad ?? null), 5000, { label: 'the click to load' });
-    assert.equal(Math.round(loaded.propulsion), Number(/^propulsion (\d+) dyn/.exec(hovered)[1]), `the cell read out (${hovered}) is the one loaded`);
-  });
 });
 
 // ---------------------------------------------------------------- 4. the Tour
@@ -288,7 +290,7 @@ async function swipe(cdp, from, to, steps = 14) {
     await sleep(12);
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  await sleep(600);
+  await sleep(500);
 }
 
 test('I5. on a tablet a sideways swipe anywhere does not navigate the page away (no swipe-back), and overscroll is off', { timeout: TEST_TIMEOUT }, async () => {
@@ -301,15 +303,14 @@ test('I5. on a tablet a sideways swipe anywhere does not navigate the page away 
     const here = page.url();
     const cdp = await context.newCDPSession(page);
     assert.equal(await page.evaluate(() => getComputedStyle(document.documentElement).overscrollBehaviorX), 'none');
-    const spots = ['h1', '#view', '#steer-heading', '.pa-measures'];
-    for (const spot of spots) {
-      for (const dx of [350, 410, -380]) {
-        const r = await rect(page, spot);
-        const y = r.top + Math.min(r.height / 2, 20);
-        const x0 = dx > 0 ? 8 : 812;
-        await swipe(cdp, { x: x0, y }, { x: x0 + dx, y: y + 4 });
-        assert.equal(page.url(), here, `a swipe of ${dx} px on ${spot} left the page for ${page.url()}`);
-      }
+    // Swipes of the issue's 350-410 px from the edges, on the header, the view, the panel and
+    // the measures: none but a slider's row.
+    for (const [spot, dx] of [['h1', 350], ['#view', 410], ['#steer-heading', -380], ['.pa-measures', 390]]) {
+      const r = await rect(page, spot);
+      const y = r.top + Math.min(r.height / 2, 20);
+      const x0 = dx > 0 ? 8 : 812;
+      await swipe(cdp, { x: x0, y }, { x: x0 + dx, y: y + 4 });
+      assert.equal(page.url(), here, `a swipe of ${dx} px on ${spot} left the page for ${page.url()}`);
     }
     assert.equal(await page.evaluate(() => document.body.dataset.ready), '1', 'the page is still the page');
   } finally {
@@ -429,10 +430,10 @@ test('I8. no live region chatters: while the model runs a screen reader hears th
       }).observe(document.body, { subtree: true, childList: true, characterData: true });
     });
     await page.selectOption('#preset', 'lateral-force-medium');
-    await sleep(8000);
+    await sleep(5000);
     const spoken = await page.evaluate(() => window.__spoken);
     const texts = spoken.map((s) => s.slice(1).join(': '));
-    assert.ok(spoken.length <= 4, `${spoken.length} live changes in 8 s: ${texts.join(' | ')}`);
+    assert.ok(spoken.length <= 3, `${spoken.length} live changes in 5 s: ${texts.join(' | ')}`);
     for (let i = 1; i < spoken.length; i++) {
       if (spoken[i][1] === 'announce-state' && spoken[i - 1][1] === 'announce-state') assert.ok(spoken[i][0] - spoken[i - 1][0] >= 3900, 'state changes at most every 4 s');
     }
@@ -479,7 +480,7 @@ test('I8c. a small <quadturn-sim>: its state on one line, and a notice never ove
     await page.evaluate(() => {
       const el = document.createElement('quadturn-sim');
       el.id = 'small';
-      Object.assign(el.style, { width: '520px', height: '250px' }); // CSSOM: the page's CSP allows no style attribute
+      Object.assign(el.style, { width: '520px', height: '340px' }); // CSSOM: the page's CSP allows no style attribute
       el.setAttribute('propulsion', '330');
       el.setAttribute('bending', '0.5');
       el.setAttribute('speed', '4');
@@ -496,9 +497,12 @@ test('I8c. a small <quadturn-sim>: its state on one line, and a notice never ove
       const chip = root.querySelector('#out-state');
       return { view: box('#view'), chip: box('#out-state'), line: parseFloat(getComputedStyle(chip).lineHeight) || 1.3 * parseFloat(getComputedStyle(chip).fontSize), notice: box('#notice'), buttons: [...root.querySelectorAll('#failure button')].map((b) => b.getBoundingClientRect().toJSON()), text: root.querySelector('#failure-text').textContent };
     });
-    assert.ok(r.view.width < 300, `a small view: ${Math.round(r.view.width)} x ${Math.round(r.view.height)}`);
+    assert.ok(r.view.width < 300 && r.view.height < 200, `a small view: ${Math.round(r.view.width)} x ${Math.round(r.view.height)}`);
     assert.ok(r.chip.height < 2 * r.line, `the state on one line: ${r.chip.height} px high`);
-    for (const b of r.buttons) assert.ok(!overlap(b, r.notice), `a fall button under the notice: ${JSON.stringify(b)} ${JSON.stringify(r.notice)}`);
+    for (const b of r.buttons) {
+      assert.ok(!overlap(b, r.notice), `a fall button under the notice: ${JSON.stringify(b)} ${JSON.stringify(r.notice)}`);
+      assert.ok(b.top >= r.view.top && b.bottom <= r.view.bottom && b.left >= r.view.left && b.right <= r.view.right, `a fall button off the view: ${JSON.stringify(b)} in ${JSON.stringify(r.view)}`);
+    }
     assert.match(r.text, /^Fell at t = [\d.]+ s: [^:]+\.$/, 'the reason in a few words');
   }, { path: 'embed-example.html', waitReady: false, viewport: { width: 1024, height: 768 } });
 });

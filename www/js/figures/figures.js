@@ -19,8 +19,6 @@ const MINUS = '\u2212';
 // strategies, the bodies and the panels' plans; the sweeps run in the workers' own instances.
 const ready = init().then(() => ({ table: strategyTable(), bodies: bodyTable() }));
 const MOUSE = 'mouse';
-const MOUSE_LENGTH = 10; // cm, Table 1's L
-const MOUSE_HEIGHT = 3; // cm, Table 1's H
 
 const heatmap = new Heatmap($('fig-heatmap'));
 const state = {
@@ -58,7 +56,7 @@ function drawSoon() {
 /** The colour scale now: shared by every panel of the body (SHARED_SCALE turns per body length)
  * unless the form asks for the panel's own. */
 function range() {
-  const shared = state.grid && !$('fig-own-scale').checked ? SHARED_SCALE / (state.grid.body?.body.length ?? MOUSE_LENGTH) : null;
+  const shared = state.grid && !$('fig-own-scale').checked ? SHARED_SCALE / state.grid.length : null;
   return curvatureRange(state.results, state.grid?.opposed, shared);
 }
 
@@ -136,9 +134,11 @@ function readForm(bodies) {
 
 async function compute() {
   let grid;
+  let mouse;
   for (const id of ['fig-axial-shift', 'fig-s']) $(id).removeAttribute('aria-invalid');
   try {
     const { table, bodies } = await ready;
+    mouse = bodies.find((b) => b.id === MOUSE).body;
     try {
       grid = makeGrid(readForm(bodies), table);
     } catch (e) {
@@ -153,9 +153,11 @@ async function compute() {
     }
     return;
   }
-  // The paper's band edges; for another body at the same Froude number (docs/MODEL.md point 14).
-  const froude = Math.sqrt((grid.body?.body.height ?? MOUSE_HEIGHT) / MOUSE_HEIGHT);
-  grid.bandEdges = BAND_EDGES.map((v) => (grid.body ? Number((v * froude).toFixed(1)) : v));
+  // The body's length, for the shared scale; the paper's band edges, for another body at the
+  // same Froude number as the mouse's (docs/MODEL.md point 14).
+  const body = grid.body?.body ?? mouse;
+  grid.length = body.length;
+  grid.bandEdges = BAND_EDGES.map((v) => (grid.body ? Number((v * Math.sqrt(body.height / mouse.height)).toFixed(1)) : v));
   stop();
   const run = ++state.run;
   Object.assign(state, { grid, results: new Array(grid.n), done: 0, t0: performance.now(), running: true, hover: null });

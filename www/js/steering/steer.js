@@ -151,7 +151,7 @@ export class SteerPanel {
   setUp(on) {
     this.$('steer-setup').hidden = !on;
     this.$('steer-start').hidden = !on;
-    this.$('steer-new').hidden = on;
+    this.$('steer-new').hidden = true; // until the goal has ended by itself
     this.$('steer-summary').hidden = on;
     if (on) {
       this.$('steer-status').hidden = true;
@@ -187,8 +187,10 @@ export class SteerPanel {
     if (!ending) this.coursePath = null;
     this.done = ending;
     this.$('steer-stop').disabled = true;
-    // Stopped by hand: back to setting one up. Ended by itself: its outcome stays in view.
+    // Stopped by hand: back to setting one up. Ended by itself: its outcome stays in view,
+    // with the way back to the form.
     if (!ending) this.setUp(true);
+    else this.$('steer-new').hidden = false;
     this.onActive(false);
   }
 

@@ -7,7 +7,7 @@
 
 import { STEPS } from './steps.js';
 import { CONTROL_WORDS, TURNING } from '../controls/labels.js';
-import { fmt, radiusText, verdictText, fallShort } from '../play/measures.js';
+import { fmt, radiusText, verdictText } from '../play/measures.js';
 
 /** A turn this much sharper than its rival (curvature ratio) reads as sharper. */
 const SHARPER = 1.05;
@@ -24,9 +24,9 @@ function controlText(name, v) {
 /** The turning controls that are on, in words (or "no turn"). */
 const turningText = (c) => TURNING.filter((n) => c[n] !== 0).map((n) => controlText(n, c[n])).join(', ') || 'no turn';
 
-/** A readout's verdict, lower case, for a sentence. */
+/** A readout's verdict, lower case, for a sentence (a fall's reason is on the view, once). */
 function said(r) {
-  if (r.failure) return `fell: ${fallShort(r.failure)}`;
+  if (r.failure) return 'fell';
   const v = verdictText(r);
   return v.charAt(0).toLowerCase() + v.slice(1);
 }
@@ -168,7 +168,7 @@ export class Tour {
     const cells = (who, r) => {
       if (!r) return;
       this.set(`tour-${who}-speed`, fmt(r.speed, 2, 'cm/s'));
-      this.set(`tour-${who}-radius`, r.state === 'turning' && !r.failure ? radiusText(r.radius) : r.state === 'straight' ? 'straight' : said(r));
+      this.set(`tour-${who}-radius`, r.failure ? '–' : r.state === 'turning' ? radiusText(r.radius) : r.state === 'straight' ? 'straight' : said(r));
     };
     cells('model', model);
     const s = this.shown;
@@ -179,7 +179,7 @@ export class Tour {
         this.said = key;
         const chosen = s.predict.options.find((o) => o.id === this.answer());
         let did = `It walked on, but ${said(model)}.`;
-        if (model.failure) did = `It tipped over after ${model.failure.time.toFixed(1)} s: ${fallShort(model.failure)}.`;
+        if (model.failure) did = `It tipped over after ${model.failure.time.toFixed(1)} s.`;
         else if (got) did = `It turned steadily with radius ${radiusText(model.radius)}, against ${radiusText(this.low.radius)} at low speed: ${got === 'sharper' ? 'as sharply or more' : 'less sharply'}.`;
         const verdict = chosen ? ` You predicted "${chosen.text}": ${chosen.id === got ? 'right' : 'the model did otherwise'}.` : '';
         this.$('tour-result').textContent = `${did}${verdict}`;
