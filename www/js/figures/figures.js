@@ -89,8 +89,16 @@ function scaleText() {
   return ` Colour: steady turns only, ${span}, the scale every panel of this body shares${r.widened ? ' (widened: a steady turn here lies beyond it)' : ''}.`;
 }
 
+/** The dashed lines in words: the paper's bands' edges (for another body, at the mouse's
+ * Froude number). */
+function bandsText() {
+  const g = state.grid;
+  const edges = g.bandEdges.map((v) => `${v}`).join(' and ');
+  return g.body ? ` Dashed: the paper's 5 and 15 cm/s for the mouse, at the same Froude number (${edges} cm/s).` : ' Dashed: the paper\'s 5 and 15 cm/s.';
+}
+
 function showCaption() {
-  const text = state.grid ? `${describe(state.grid, state.results)}${scaleText()}` : '';
+  const text = state.grid ? `${describe(state.grid, state.results)}${scaleText()}${bandsText()}` : '';
   $('fig-caption').textContent = text;
   $('fig-heatmap').setAttribute('aria-label', state.grid
     ? `Heatmap of the curvature over speed and intensity: ${text}`
