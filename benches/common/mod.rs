@@ -36,6 +36,8 @@ pub struct ChildRun {
 }
 
 /// Run `program args`, with its own rusage (wait4).
+// The child is reaped by wait4 below, which std's `wait` cannot do with rusage.
+#[allow(clippy::zombie_processes)]
 pub fn run_child(program: &str, args: &[&str]) -> ChildRun {
     use std::io::Read;
     let t0 = Instant::now();

@@ -4,6 +4,7 @@
 //! `args`; this file dispatches and assembles the help from the parameter table.
 
 mod args;
+mod claims;
 mod run;
 mod scaling;
 mod steer;
@@ -27,6 +28,7 @@ pub enum Command {
     Sequence(steer::SequenceArgs),
     SteerReport(steer::ReportArgs),
     Scaling(scaling::ScalingArgs),
+    Claims(claims::ClaimsArgs),
 }
 
 /// The text of `quadturn --help`.
@@ -47,6 +49,7 @@ pub fn help() -> String {
     let _ = writeln!(s, "  quadturn figures --out DIR [--grid N]");
     s.push_str(&steer::help_usage());
     s.push_str(scaling::help_usage());
+    s.push_str(claims::help_usage());
     let _ = writeln!(s, "  quadturn --help");
     let _ = writeln!(s);
     let _ = writeln!(s, "`run` walks straight at the given propulsion, ramps the turning asymmetry in, lets it settle");
@@ -116,8 +119,9 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         "sequence" => steer::parse_sequence(rest).map(Command::Sequence),
         "steer-report" => steer::parse_steer_report(rest).map(Command::SteerReport),
         "scaling" => scaling::parse_scaling(rest).map(Command::Scaling),
+        "claims" => claims::parse_claims(rest).map(Command::Claims),
         other => Err(UsageError(format!(
-            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, steer-report, scaling, help (see quadturn --help)"
+            "unknown command '{other}': valid commands are run, sweep, merge, figures, claims, steer, sequence, steer-map, steer-report, scaling, help (see quadturn --help)"
         ))),
     }
 }
@@ -158,6 +162,7 @@ pub fn main(args: &[String]) -> i32 {
         Command::Sequence(a) => steer::sequence(&a),
         Command::SteerReport(a) => steer::steer_report(&a),
         Command::Scaling(a) => scaling::scaling(&a),
+        Command::Claims(a) => claims::claims(&a),
     }
 }
 

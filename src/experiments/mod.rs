@@ -4,6 +4,8 @@
 //!
 //! Imports the model (and, natively, the output helpers); nothing of steering or the front doors.
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod claims;
 pub mod colour;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod confirm;

@@ -42,6 +42,8 @@ use chart::*;
 type Res<T> = Result<T, String>;
 /// Points of a curve: (speed or curvature, value).
 type Curve = Vec<(f64, f64)>;
+/// One maximum to confirm: figure, strategy index, speed band (cm/s), axial shift held (cm).
+type MaximumJob = (&'static str, usize, (f64, f64), Option<f64>);
 
 fn single(s: Strategy, n: usize, axial: &[f64]) -> SweepSpec {
     SweepSpec {
@@ -377,7 +379,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     write("fig6_cells.csv", &raw6)?;
     // Each strategy's largest curvature in its own speed band, per axial shift (held), and in
     // every band over all axial shifts (refined along the axial shift too), all confirmed at once.
-    let mut jobs: Vec<(&'static str, usize, (f64, f64), Option<f64>)> = Vec::new();
+    let mut jobs: Vec<MaximumJob> = Vec::new();
     for (i, s) in Strategy::ALL.iter().enumerate() {
         let own = BANDS.iter().find(|b| b.2 == *s).map_or((0.0, 40.0), |b| (b.0, b.1));
         jobs.extend(AXIAL_SHIFTS.iter().map(|&a| ("fig6", i, own, Some(a))));
