@@ -63,7 +63,7 @@ fn readable_summary_names_the_measures() {
 fn bad_input_exits_2_with_one_line_naming_parameter_value_and_range() {
     let cases: [(&[&str], &[&str]); 8] = [
         (&["run", "--propulsion", "-5"], &["propulsion", "-5", "[10, 2000] dyn"]),
-        (&["run", "--propulsion", "nan"], &["propulsion", "NaN", "[10, 2000] dyn"]),
+        (&["run", "--propulsion", "nan"], &["propulsion = nan:", "[10, 2000] dyn"]),
         (&["run", "--propulsion", "330", "--lateral-shift", "1"], &["lateral-shift", "1", "(-1, 1) cm"]),
         (&["run", "--propulsion", "330", "--lateral-shift", "-1.5"], &["lateral-shift", "-1.5", "(-1, 1) cm"]),
         (&["run", "--propulsion", "330", "--bending", "3"], &["bending", "3", "[-2, 2] rad"]),

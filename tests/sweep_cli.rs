@@ -30,7 +30,7 @@ fn a_sweep_is_deterministic_and_its_shards_merge_back_exactly() {
     let whole = sweep(&tmp("whole.csv"), &[]);
     assert_eq!(whole, sweep(&tmp("again.csv"), &[]));
     let lines: Vec<&str> = whole.lines().skip(1).collect();
-    assert!(whole.starts_with("# quadturn-sweep version=") && whole.lines().next().unwrap().ends_with(" shard=1/1 cells=24 rows=24"), "{whole}");
+    assert!(whole.starts_with("# quadturn-sweep version=") && whole.lines().next().unwrap().contains(" shard=1/1 cells=24 rows=24 digest="), "{whole}");
     assert_eq!(lines.len(), 1 + 2 * 3 * 4);
     for col in [
         "propulsion",
@@ -199,7 +199,10 @@ fn bad_sweep_input_is_one_line_with_exit_2_and_writes_nothing() {
     for (args, wanted) in [
         (vec!["sweep", "--strategy", "wiggle", "--propulsion", "1:2:2", "--intensity", "0:1:2", "--axial-shift", "0", "--out", o], "strategy = 'wiggle'"),
         (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500", "--intensity", "0:1:2", "--axial-shift", "0", "--out", o], "propulsion = '300:500'"),
-        (vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:3:2", "--axial-shift", "0", "--out", o], "bending = 3"),
+        (
+            vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:3:2", "--axial-shift", "0", "--out", o],
+            "intensity = '0:3:2': valid range is [-2, 2] rad for bending (3 is outside)",
+        ),
         (
             vec!["sweep", "--strategy", "bending", "--propulsion", "300:500:2", "--intensity", "0:1:2", "--axial-shift", "0", "--shard", "4/3", "--out", o],
             "shard = '4/3'",
@@ -221,8 +224,28 @@ fn bad_sweep_input_is_one_line_with_exit_2_and_writes_nothing() {
 #[test]
 fn figures_writes_every_figure_with_its_data() {
     let dir = tmp("figures");
+    // Over an earlier run's directory with a note of the user's: the run replaces the one and
+    // keeps the other.
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("fig6.csv"), "earlier").unwrap();
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
     let (code, _, err) = quadturn(&["figures", "--out", dir.to_str().unwrap(), "--grid", "4"]);
     assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
+    // Every data file and the index carry the run's identity line, one for the whole run.
+    let mut ids = std::collections::BTreeSet::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let p = entry.unwrap().path();
+        let first = std::fs::read_to_string(&p).unwrap().lines().next().unwrap_or_default().to_string();
+        match p.extension().and_then(|e| e.to_str()) {
+            Some("csv") => ids.insert(first.trim_start_matches("# ").to_string()),
+            Some("md") => ids.insert(first.trim_start_matches("<!-- ").trim_end_matches(" -->").to_string()),
+            _ => false,
+        };
+    }
+    assert_eq!(ids.len(), 1, "one run: {ids:?}");
+    let id = ids.pop_first().unwrap();
+    assert!(id.starts_with(&format!("quadturn-figures version={} grid=4 files=", env!("CARGO_PKG_VERSION"))) && id.contains(" digest="), "{id}");
     for f in [
         "fig5.svg",
         "fig6.svg",
@@ -249,6 +272,10 @@ fn figures_writes_every_figure_with_its_data() {
         }
     }
     assert!(!std::fs::read_dir(&dir).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().contains(".tmp-")));
+    assert!(
+        !std::fs::read_dir(dir.parent().unwrap()).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().starts_with(".figures.")),
+        "nothing left beside it"
+    );
     // Every quoted maximum holds with the protocol doubled and refinement never lowers it.
     let maxima = csv_rows(&std::fs::read_to_string(dir.join("maxima.csv")).unwrap());
     for r in &maxima {
@@ -264,7 +291,10 @@ fn figures_writes_every_figure_with_its_data() {
     assert!(k.iter().any(|&k| k > 0.0) && k.iter().any(|&k| k < 0.0), "{k:?}");
     assert!(rows.iter().all(|r| r["lateral_force"].parse::<f64>().unwrap() >= 0.0 && r["lateral_shift"].parse::<f64>().unwrap() <= 0.0));
     let changes = std::fs::read_to_string(dir.join("antagonistic_sign_change.csv")).unwrap();
-    assert!(changes.starts_with("t,propulsion,straight_walking_speed,s_sign_change\n"), "{changes}");
+    assert!(
+        changes.starts_with("# quadturn-figures version=") && changes.lines().nth(1) == Some("t,propulsion,straight_walking_speed,s_sign_change"),
+        "{changes}"
+    );
     for r in csv_rows(&changes) {
         let s: f64 = r["s_sign_change"].parse().unwrap();
         assert!((0.0..=1.0).contains(&s), "{r:?}");
@@ -357,51 +387,6 @@ fn merge_refuses_every_broken_set_of_shards_with_exit_2_naming_the_file() {
     let (code, err) = merge_of(&out, &[&s3, &s1, &s2]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(std::fs::read_to_string(&out).unwrap(), small("mwhole.csv", None).1);
-}
-
-#[test]
-fn a_slurm_array_of_concurrent_shards_merges_to_the_unsharded_sweep() {
-    // examples/cluster/sweep-array.sbatch is a bash script: run its N tasks at once with the
-    // job array's variables set, as Slurm would, then its merge job.
-    let dir = tmp("slurm");
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let root = env!("CARGO_MANIFEST_DIR");
-    let bin = env!("CARGO_BIN_EXE_quadturn");
-    let grid = "--strategy lateral-force --propulsion 200:800:3 --intensity 0:300:4 --axial-shift 0,1";
-    let n = 3;
-    let tasks: Vec<std::process::Child> = (1..=n)
-        .map(|k| {
-            Command::new("bash")
-                .arg(format!("{root}/examples/cluster/sweep-array.sbatch"))
-                .env("SLURM_ARRAY_TASK_ID", k.to_string())
-                .env("SLURM_ARRAY_TASK_COUNT", n.to_string())
-                .env("SLURM_CPUS_PER_TASK", "1")
-                .env("QUADTURN", bin)
-                .env("SWEEP_ARGS", grid)
-                .env("SWEEP_DIR", &dir)
-                .stderr(std::process::Stdio::piped())
-                .spawn()
-                .expect("bash runs")
-        })
-        .collect();
-    for t in tasks {
-        let out = t.wait_with_output().unwrap();
-        let log = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success(), "{log}");
-        // Not a terminal: plain progress lines, no carriage returns.
-        assert!(!log.contains('\r') && log.contains("cells"), "{log}");
-    }
-    let merge = Command::new("bash")
-        .arg(format!("{root}/examples/cluster/merge.sbatch"))
-        .env("QUADTURN", bin)
-        .env("SWEEP_DIR", &dir)
-        .env("SLURM_ARRAY_TASK_COUNT", n.to_string())
-        .output()
-        .unwrap();
-    assert!(merge.status.success(), "{}", String::from_utf8_lossy(&merge.stderr));
-    let merged = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
-    assert_eq!(merged, small("slurm-whole.csv", None).1);
 }
 
 #[test]

@@ -2,20 +2,72 @@
 //! and the model options (Table 1, the step and the readings of ambiguous points).
 
 use crate::model::params::{spec_by_name, BendingCom, BendingFrame, DisplacementReference, Group, ParamError, Params, TABLE};
+use crate::output::{did_you_mean, shortened};
 
 /// Bad command-line input: printed as one line on stderr, exit code 2.
 #[derive(Debug, PartialEq)]
 pub struct UsageError(pub String);
 
 impl From<ParamError> for UsageError {
-    fn from(e: ParamError) -> Self {
+    fn from(mut e: ParamError) -> Self {
+        e.value = shortened(&e.value);
         UsageError(e.to_string())
     }
 }
 
-/// `invalid NAME = 'TEXT': valid range is RANGE`, the one error style (`ParamError`).
+/// Write a command's result to stdout: exit code 0, also when the reader has gone (a closed
+/// pipe ends the output quietly, as `head` expects); 1 with a message for any other failure
+/// (`> /dev/full`).
+pub(crate) fn emit(text: &str) -> i32 {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => 0,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => 0,
+        Err(e) => {
+            note!("quadturn: cannot write to stdout: {e}");
+            1
+        }
+    }
+}
+
+/// `invalid NAME = 'TEXT': valid range is RANGE`, the one error style (`ParamError`), with the
+/// text as typed (shortened when long).
 pub(crate) fn invalid(name: &str, text: &str, range: &str) -> UsageError {
-    ParamError::text(name, text, range.into()).into()
+    ParamError::text(name, &shortened(text), range.into()).into()
+}
+
+/// `invalid NAME = TEXT: valid range is RANGE` for a number that was read but is out of range:
+/// the number as typed (`1e308`, not its 309 digits).
+pub(crate) fn out_of_range(name: &str, text: &str, range: &str) -> UsageError {
+    UsageError(format!("invalid {name} = {}: valid range is {range}", shortened(text.trim())))
+}
+
+/// A `ParamError` of the whole parameter set, with the value as the user typed it when one of
+/// the options `pairs` gave it (the error names the option, and the text reads as that value).
+pub(crate) fn as_typed(e: ParamError, pairs: &[(String, Option<String>)]) -> UsageError {
+    let typed = pairs.iter().find(|(n, _)| *n == e.name).and_then(|(_, v)| v.as_deref());
+    match typed {
+        Some(t) if t.trim().parse::<f64>().is_ok_and(|v| format!("{v}") == e.value) => out_of_range(&e.name, t, &e.range),
+        _ => e.into(),
+    }
+}
+
+/// A grid option's range error (`--intensity 0:600:8`): the option as typed, the range of the
+/// parameter it sets (`what`, when that is another name), and the value that is outside it.
+pub(crate) fn grid_error(flag: &str, typed: &str, e: &ParamError, what: Option<&str>) -> UsageError {
+    let typed = typed.trim();
+    let single = typed.parse::<f64>().is_ok_and(|v| format!("{v}") == e.value);
+    let of = what.map_or(String::new(), |w| format!(" for {w}"));
+    if single {
+        return UsageError(format!("invalid {flag} = {}: valid range is {}{of}", shortened(typed), e.range));
+    }
+    UsageError(format!("invalid {flag} = '{}': valid range is {}{of} ({} is outside)", shortened(typed), e.range, shortened(&e.value)))
+}
+
+/// ` (did you mean X?)` when `word` is close to one of `candidates`, else nothing.
+pub(crate) fn suggestion(word: &str, candidates: &[&str]) -> String {
+    did_you_mean(word, candidates).map_or(String::new(), |c| format!(" (did you mean {c}?)"))
 }
 
 pub(crate) const VARIANT_FLAGS: [(&str, &[&str], &str); 3] = [
@@ -63,14 +115,16 @@ pub(crate) fn scan(args: &[String], known: &dyn Fn(&str) -> Option<Arg>, names: 
                 rest.push(arg.to_string());
                 continue;
             }
-            return Err(UsageError(format!("unexpected argument '{arg}': options start with -- (see quadturn --help)")));
+            return Err(UsageError(format!("unexpected argument '{}': options start with -- (see quadturn --help)", shortened(arg))));
         };
         let (name, inline) = match flag.split_once('=') {
             Some((n, v)) => (n, Some(v.to_string())),
             None => (flag, None),
         };
         let Some(kind) = known(name) else {
-            return Err(UsageError(format!("unknown option --{name}: valid options are {}", names.join(", "))));
+            let candidates: Vec<&str> = names.iter().map(String::as_str).collect();
+            let typed = format!("--{name}");
+            return Err(UsageError(format!("unknown option {}{}: valid options are {}", shortened(&typed), suggestion(&typed, &candidates), names.join(", "))));
         };
         if pairs.iter().any(|(n, _)| n == name) {
             return Err(UsageError(format!("--{name} given twice: give each option once")));
@@ -113,7 +167,7 @@ pub(crate) fn apply_model_option(params: &mut Params, name: &str, value: &str) -
         // A control's range depends on the body (params::Scaling), which later options may set:
         // the whole set is validated once parsed.
         if p.group != Group::Controls {
-            p.check(v).map_err(|e| UsageError(e.to_string()))?;
+            p.check(v).map_err(|e| out_of_range(&e.name, value, &e.range))?;
         }
         params.set(p.id, v);
         return Ok(true);

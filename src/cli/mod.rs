@@ -2,6 +2,19 @@
 //! formats what they return. `src/bin/quadturn.rs` only calls [`main`]. One file per command
 //! group (run; sweep, merge, figures; steer, steer-map, sequence, steer-report), sharing
 //! `args`; this file dispatches and assembles the help from the parameter table.
+//!
+//! Nothing here panics on a closed or full stdout or stderr: output goes through `args::emit`
+//! (a closed pipe, `quadturn run --json | head -c1`, ends the command quietly with exit code 0;
+//! any other write error, a full disk, is reported with exit code 1), messages through `note!`,
+//! which drops what stderr cannot take.
+
+/// `eprintln!` that never panics: a message stderr cannot take is dropped.
+macro_rules! note {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
 
 mod args;
 mod run;
@@ -11,13 +24,17 @@ mod sweep;
 
 use crate::model::params::{Group, TABLE};
 pub use args::UsageError;
-use args::VARIANT_FLAGS;
+use args::{emit, suggestion, VARIANT_FLAGS};
 use std::fmt::Write as _;
+
+/// The commands, for messages.
+const COMMANDS: [&str; 10] = ["run", "sweep", "merge", "figures", "steer", "sequence", "steer-map", "steer-report", "scaling", "help"];
 
 /// What the command line asked for.
 #[derive(Debug, PartialEq)]
 pub enum Command {
     Help(String),
+    Version,
     Run(run::RunArgs),
     Sweep(sweep::SweepArgs),
     Merge(sweep::MergeArgs),
@@ -47,7 +64,7 @@ pub fn help() -> String {
     let _ = writeln!(s, "  quadturn figures --out DIR [--grid N]");
     s.push_str(&steer::help_usage());
     s.push_str(scaling::help_usage());
-    let _ = writeln!(s, "  quadturn --help");
+    let _ = writeln!(s, "  quadturn --help | --version");
     let _ = writeln!(s);
     let _ = writeln!(s, "`run` walks straight at the given propulsion, ramps the turning asymmetry in, lets it settle");
     let _ = writeln!(s, "and measures speed, Menger curvature, stride frequency and duty factors. Positive bending,");
@@ -106,6 +123,7 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     }
     match cmd.as_str() {
         "-h" | "--help" | "help" => Ok(Command::Help(help())),
+        "-V" | "--version" | "version" => Ok(Command::Version),
         "run" => run::parse_run(rest).map(Command::Run),
         "sweep" => sweep::parse_sweep(rest).map(Command::Sweep),
         "merge" => sweep::parse_merge(rest).map(Command::Merge),
@@ -116,7 +134,10 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         "steer-report" => steer::parse_steer_report(rest).map(Command::SteerReport),
         "scaling" => scaling::parse_scaling(rest).map(Command::Scaling),
         other => Err(UsageError(format!(
-            "unknown command '{other}': valid commands are run, sweep, merge, figures, steer, sequence, steer-map, steer-report, scaling, help (see quadturn --help)"
+            "unknown command '{}'{}: valid commands are {} (see quadturn --help)",
+            crate::output::shortened(other),
+            suggestion(other, &COMMANDS),
+            COMMANDS.join(", ")
         ))),
     }
 }
@@ -126,26 +147,18 @@ pub fn main(args: &[String]) -> i32 {
     let cmd = match parse(args) {
         Ok(c) => c,
         Err(UsageError(msg)) => {
-            eprintln!("quadturn: {msg}");
+            note!("quadturn: {msg}");
             return 2;
         }
     };
     match cmd {
-        Command::Help(text) => {
-            print!("{text}");
-            0
-        }
+        Command::Help(text) => emit(&text),
+        Command::Version => emit(&format!("quadturn {}\n", env!("CARGO_PKG_VERSION"))),
         Command::Run(a) => match run::run(&a) {
-            Ok(o) => {
-                if a.json {
-                    println!("{}", run::json(&o));
-                } else {
-                    print!("{}", run::summary(&o));
-                }
-                0
-            }
+            Ok(o) if a.json => emit(&format!("{}\n", run::json(&o))),
+            Ok(o) => emit(&run::summary(&o)),
             Err(UsageError(msg)) => {
-                eprintln!("quadturn: {msg}");
+                note!("quadturn: {msg}");
                 2
             }
         },
@@ -208,12 +221,68 @@ mod tests {
         assert_eq!(err("sweep --pair bending+bending"), "invalid pair = 'bending+bending': valid range is two different strategies joined by +");
         assert_eq!(
             err("sweep --strategy bending --propulsion 1:2 --intensity 0:1:3 --axial-shift 1 --out x.csv"),
-            "invalid propulsion = '1:2': valid range is A:B:N, N values from A to B inclusive, N from 1 to 1000"
+            "invalid propulsion = '1:2': valid range is A:B:N (N values from A to B inclusive, N from 2 to 1000, or 1 when A = B), or the values A,B,..."
         );
         for cmd in ["steer --course zigzag", "steer --course corner --policy magic", "sweep --strategy twist", "run --propulsion abc"] {
             assert!(!err(cmd).contains("NaN"), "{cmd}");
         }
         assert_eq!(err("run --propulsion 330 --bending-com middle"), "invalid bending-com = 'middle': valid range is one of mass-centre, apex");
+    }
+
+    #[test]
+    fn values_are_echoed_as_typed_shortened_when_long() {
+        assert_eq!(err("run --propulsion 1e308"), "invalid propulsion = 1e308: valid range is [10, 2000] dyn");
+        assert_eq!(err("run --propulsion 330 --mass 1e300"), "invalid mass = 1e300: valid range is [5, 5000] g");
+        assert_eq!(err("run --propulsion 330 --duration 1e308"), "invalid duration = 1e308: valid range is (0, 100000] s");
+        // A control checked with the whole set (its range depends on the body) is typed too.
+        assert_eq!(
+            err("run --propulsion 330 --lateral-shift 0.90e0 --half-width 0.5"),
+            "invalid lateral-shift = 0.90e0: valid range is (-0.5, 0.5) cm (for this body's half width)"
+        );
+        let long = format!("run --propulsion {}", "9".repeat(500));
+        assert_eq!(err(&long), format!("invalid propulsion = {}...99999999 (500 characters): valid range is [10, 2000] dyn", "9".repeat(24)));
+        let text = format!("run --propulsion x{}", "y".repeat(5000));
+        assert!(err(&text).len() < 200, "{}", err(&text));
+    }
+
+    #[test]
+    fn near_misses_are_named() {
+        assert!(err("run --propulsoin 330").starts_with("unknown option --propulsoin (did you mean --propulsion?): valid options are --propulsion"));
+        assert!(err("sweep --strategy bending --intensty 0:1:2").starts_with("unknown option --intensty (did you mean --intensity?)"));
+        assert!(err("run --propulsion 330 --frobnicate 3").starts_with("unknown option --frobnicate: valid options"));
+        assert!(err("swep --out x").starts_with("unknown command 'swep' (did you mean sweep?): valid commands are run, sweep,"));
+        assert!(err("walk").starts_with("unknown command 'walk': valid commands"));
+        assert_eq!(parse(&args("--version")).unwrap(), Command::Version);
+        assert_eq!(parse(&args("-V")).unwrap(), Command::Version);
+    }
+
+    #[test]
+    fn a_grid_error_names_the_option_as_typed() {
+        let sweep = |grid: &str| err(&format!("sweep --strategy lateral-force {grid} --out x.csv"));
+        assert_eq!(
+            sweep("--propulsion 300:600:2 --intensity 0:600:8 --axial-shift 1"),
+            "invalid intensity = '0:600:8': valid range is [-500, 500] dyn for lateral-force (514.2857142857143 is outside)"
+        );
+        assert_eq!(
+            sweep("--propulsion 300:600:2 --intensity 600 --axial-shift 1"),
+            "invalid intensity = 600: valid range is [-500, 500] dyn for lateral-force"
+        );
+        assert_eq!(
+            sweep("--propulsion 1:600:3 --intensity 0:1:2 --axial-shift 1"),
+            "invalid propulsion = '1:600:3': valid range is [10, 2000] dyn (1 is outside)"
+        );
+        assert_eq!(sweep("--propulsion 300:600:2 --intensity 0:1:2 --axial-shift 0,3"), "invalid axial-shift = '0,3': valid range is [0, 2] cm (3 is outside)");
+        // One value where A and B differ: the message says what N must be.
+        assert_eq!(
+            sweep("--propulsion 100:200:1 --intensity 0:1:2 --axial-shift 1"),
+            format!("invalid propulsion = '100:200:1': valid range is {}", crate::experiments::sweep_file::GRID_FORM)
+        );
+        assert!(crate::experiments::sweep_file::GRID_FORM.contains("or 1 when A = B"));
+        // Values as a list.
+        let Command::Sweep(a) = parse(&args("sweep --strategy bending --propulsion 10,50,100 --intensity 0:1:2 --axial-shift 1 --out x.csv")).unwrap() else {
+            panic!()
+        };
+        assert_eq!(a.spec.propulsion, vec![10.0, 50.0, 100.0]);
     }
 
     #[test]

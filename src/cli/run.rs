@@ -1,6 +1,6 @@
 //! The `run` command: one run of the paper's protocol, as a readable summary or JSON.
 
-use super::args::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use super::args::{apply_model_option, as_typed, model_option, model_option_names, out_of_range, parse_number, scan, Arg, UsageError};
 use crate::model::params::{spec, spec_by_name, Group, ParamId, Params, TABLE};
 use crate::model::protocol::{self, Outcome, Protocol};
 use std::fmt::Write as _;
@@ -34,7 +34,7 @@ pub fn parse_run(args: &[String]) -> Result<RunArgs, UsageError> {
             "duration" => {
                 let d = parse_number("duration", value, DURATION_RANGE)?;
                 if !(d.is_finite() && d > 0.0 && d <= 1e5) {
-                    return Err(UsageError(format!("invalid duration = {d}: valid range is {DURATION_RANGE}")));
+                    return Err(out_of_range("duration", value, DURATION_RANGE));
                 }
                 duration = Some(d);
             }
@@ -47,7 +47,7 @@ pub fn parse_run(args: &[String]) -> Result<RunArgs, UsageError> {
         let p = spec(ParamId::Propulsion);
         return Err(UsageError(format!("missing --propulsion: valid range is {}", p.range_text())));
     }
-    params.validate().map_err(|e| UsageError(e.to_string()))?;
+    params.validate().map_err(|e| as_typed(e, &pairs))?;
     Ok(RunArgs { params, duration, json })
 }
 

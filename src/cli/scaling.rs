@@ -1,7 +1,7 @@
 //! The `scaling` command: the turning strategies across body sizes (experiments::scaling and
 //! experiments::figures::scaling), sharded like a sweep.
 
-use super::args::{invalid, parse_number, parse_shard, scan, Arg, UsageError};
+use super::args::{invalid, out_of_range, parse_number, parse_shard, scan, Arg, UsageError};
 use crate::experiments::figures::scaling::{generate, Study, MASSES};
 use crate::experiments::scaling::{check_mass, rule, Rule};
 use std::path::PathBuf;
@@ -38,7 +38,7 @@ pub fn parse_scaling(args: &[String]) -> Result<ScalingArgs, UsageError> {
             let mut m = Vec::new();
             for x in text.split(',') {
                 let v = parse_number("masses", x, "[10, 4000] g")?;
-                check_mass(v)?;
+                check_mass(v).map_err(|e| out_of_range(&e.name, x, &e.range))?;
                 m.push(v);
             }
             m
@@ -67,11 +67,11 @@ pub fn scaling(a: &ScalingArgs) -> i32 {
     let study = Study { rule: a.rule, masses: a.masses.clone(), grid: a.grid };
     match generate(&study, &a.out, a.shard, a.from_shards) {
         Ok(report) => {
-            eprintln!("{report}");
+            note!("{report}");
             0
         }
         Err(e) => {
-            eprintln!("quadturn: {e}");
+            note!("quadturn: {e}");
             1
         }
     }

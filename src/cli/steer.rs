@@ -1,9 +1,10 @@
 //! The `steer`, `steer-map` and `sequence` commands: a course under a policy, the turning map
 //! the pilot reads, and a schedule of control changes.
 
-use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use super::args::emit;
+use super::args::{apply_model_option, as_typed, invalid, model_option, model_option_names, out_of_range, parse_number, scan, Arg, UsageError};
 use crate::model::params::{spec_by_name, Group, ParamError, Params, TABLE};
-use crate::output::write_atomic;
+use crate::output::OutputFile;
 use crate::steering::configuration::CONFIGURATIONS;
 use crate::steering::course::{CourseSpec, DEFAULT_RADIUS};
 use crate::steering::course_run::{self, TrajectoryPoint};
@@ -65,7 +66,7 @@ fn scan_with_model(args: &[String], opts: &[&str], known: &dyn Fn(&str) -> Optio
             apply_model_option(&mut params, name, value.as_deref().unwrap_or(""))?;
         }
     }
-    params.validate().map_err(err)?;
+    params.validate().map_err(|e| as_typed(e, &pairs))?;
     Ok((pairs, params))
 }
 
@@ -103,7 +104,7 @@ pub fn parse_steer(args: &[String]) -> Result<SteerArgs, UsageError> {
         Some(v) => {
             let m = parse_number("max-time", &v, MAX_TIME_RANGE)?;
             if !(m.is_finite() && m > 0.0 && m <= 1e4) {
-                return Err(usage(format!("invalid max-time = {m}: valid range is {MAX_TIME_RANGE}")));
+                return Err(out_of_range("max-time", &v, MAX_TIME_RANGE));
             }
             Some(m)
         }
@@ -127,7 +128,7 @@ pub fn parse_steer_map(args: &[String]) -> Result<MapArgs, UsageError> {
             apply_model_option(&mut params, name, value)?;
         }
     }
-    params.validate().map_err(err)?;
+    params.validate().map_err(|e| as_typed(e, &pairs))?;
     let out = out.ok_or_else(|| usage("missing --out: valid form is a file path".into()))?;
     Ok(MapArgs { params, out })
 }
@@ -143,18 +144,18 @@ pub fn steer_report(a: &ReportArgs) -> i32 {
     let t0 = std::time::Instant::now();
     match report::write(&a.out) {
         Ok(table) => {
-            print!("{table}");
-            eprintln!(
+            let code = emit(&table);
+            note!(
                 "steer-report: {} courses x 5 policies x {} cruise speeds in {:.1} s, written to {}",
                 report::COURSES.len(),
                 report::CRUISES.len(),
                 t0.elapsed().as_secs_f64(),
                 a.out.display()
             );
-            0
+            code
         }
         Err(e) => {
-            eprintln!("quadturn: {e}");
+            note!("quadturn: {e}");
             1
         }
     }
@@ -177,7 +178,7 @@ pub fn parse_sequence(args: &[String]) -> Result<SequenceArgs, UsageError> {
     let duration = match get("duration") {
         Some(v) => {
             let d = parse_number("duration", &v, schedule::DURATION_RANGE)?;
-            schedule::check_duration(d).map_err(err)?;
+            schedule::check_duration(d).map_err(|e| out_of_range(&e.name, &v, &e.range))?;
             d
         }
         None => schedule.default_duration(&params),
@@ -185,60 +186,78 @@ pub fn parse_sequence(args: &[String]) -> Result<SequenceArgs, UsageError> {
     Ok(SequenceArgs { params, schedule, duration, trajectory: get("trajectory").map(PathBuf::from) })
 }
 
-fn write_or_report(path: &Path, text: &str) -> i32 {
-    match write_atomic(path, text) {
+/// The output file at `path`, opened before the work (a bad path fails at once); None, with the
+/// message printed, if it cannot be.
+fn open_output(path: &Path, size_hint: u64) -> Result<OutputFile, i32> {
+    OutputFile::create(path, size_hint).map_err(|e| {
+        note!("quadturn: cannot write '{}': {e}", path.display());
+        1
+    })
+}
+
+fn commit_or_report(out: OutputFile, text: &str) -> i32 {
+    let path = out.target().to_path_buf();
+    match out.commit(text) {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("quadturn: cannot write '{}': {e}", path.display());
+            note!("quadturn: cannot write '{}': {e}", path.display());
             1
         }
     }
 }
 
-/// Print a run's JSON report and write its trajectory, if asked; the exit code.
-fn report<R: serde::Serialize>(run: Result<(R, Vec<TrajectoryPoint>), ParamError>, trajectory: Option<&Path>, steering: bool) -> i32 {
-    let (report, traj) = match run {
+/// Run `work` with the trajectory file (if asked for) opened first, then print its JSON report
+/// and write the trajectory; the exit code.
+fn report<R: serde::Serialize>(work: impl FnOnce() -> Result<(R, Vec<TrajectoryPoint>), ParamError>, trajectory: Option<&Path>, steering: bool) -> i32 {
+    let out = match trajectory.map(|p| open_output(p, 1 << 20)).transpose() {
+        Ok(o) => o,
+        Err(code) => return code,
+    };
+    let (report, traj) = match work() {
         Ok(r) => r,
         Err(e) => {
-            eprintln!("quadturn: {e}");
+            note!("quadturn: {e}");
             return 2;
         }
     };
-    if let Some(p) = trajectory {
-        let code = write_or_report(p, &course_run::trajectory_csv(&traj, steering));
+    if let Some(out) = out {
+        let code = commit_or_report(out, &course_run::trajectory_csv(&traj, steering));
         if code != 0 {
             return code;
         }
     }
-    println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
-    0
+    emit(&format!("{}\n", serde_json::to_string_pretty(&report).unwrap_or_default()))
 }
 
 pub fn steer(a: &SteerArgs) -> i32 {
-    report(course_run::run_course(&a.params, a.course, a.policy, a.max_time), a.trajectory.as_deref(), true)
+    report(|| course_run::run_course(&a.params, a.course, a.policy, a.max_time), a.trajectory.as_deref(), true)
 }
 
 pub fn steer_map(a: &MapArgs) -> i32 {
+    let out = match open_output(&a.out, 1 << 16) {
+        Ok(o) => o,
+        Err(code) => return code,
+    };
     let map = match turning_map::measure_map(&a.params) {
         Ok(m) => m,
         Err(e) => {
-            eprintln!("quadturn: {e}");
+            note!("quadturn: {e}");
             return 2;
         }
     };
     let text = map.to_rust_source();
-    let code = write_or_report(&a.out, &text);
+    let code = commit_or_report(out, &text);
     if code == 0 {
         for (c, rows) in CONFIGURATIONS.iter().zip(&map.rows) {
             let caps: Vec<String> = rows.iter().map(|r| format!("{:.3}", r.capacity())).collect();
-            eprintln!("{:<28} capacity by propulsion: {}", c.id, caps.join(" "));
+            note!("{:<28} capacity by propulsion: {}", c.id, caps.join(" "));
         }
     }
     code
 }
 
 pub fn sequence(a: &SequenceArgs) -> i32 {
-    report(schedule::run(&a.params, &a.schedule, a.duration), a.trajectory.as_deref(), false)
+    report(|| schedule::run(&a.params, &a.schedule, a.duration), a.trajectory.as_deref(), false)
 }
 
 /// Help lines for these commands.

@@ -1,12 +1,15 @@
 //! The `sweep`, `merge` and `figures` commands: parsing, progress on stderr, and output files
-//! written whole or not at all (results are kept in memory, written to a temporary file and
-//! renamed, so an interrupted run leaves no half-written file).
+//! written whole or not at all (opened before the work, so that a bad path fails at once; results
+//! are kept in memory, written to a temporary file and renamed, so an interrupted run leaves no
+//! half-written file).
 
-use super::args::{apply_model_option, invalid, model_option, model_option_names, parse_number, parse_shard, scan, Arg, UsageError};
-use crate::experiments::sweep::{self, Kind, Strategy, SweepSpec, RANGE_FORM};
-use crate::experiments::sweep_file;
-use crate::model::params::Params;
-use crate::output::{write_atomic, Progress};
+use super::args::{
+    apply_model_option, as_typed, grid_error, invalid, model_option, model_option_names, out_of_range, parse_number, parse_shard, scan, Arg, UsageError,
+};
+use crate::experiments::sweep::{self, Kind, Strategy, SweepSpec};
+use crate::experiments::sweep_file::{self, parse_axis, GRID_FORM};
+use crate::model::params::{spec, spec_by_name, ParamId, Params};
+use crate::output::{OutputFile, Progress};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, PartialEq)]
@@ -42,7 +45,26 @@ fn strategy(name: &str, text: &str) -> Result<Strategy, UsageError> {
 }
 
 fn range(name: &str, text: &str) -> Result<Vec<f64>, UsageError> {
-    Ok(sweep::parse_range(name, text)?)
+    Ok(parse_axis(name, text)?)
+}
+
+/// A grid's values checked one by one against the parameter each sets, so that an error names
+/// the option as typed (`--intensity 0:600:8`), not the control of one cell.
+fn check_axes(spec: &SweepSpec, typed: &dyn Fn(&str) -> String) -> Result<(), UsageError> {
+    let body = &spec.base.body;
+    let check = |flag: &str, values: &[f64], param: &str, what: Option<&str>| -> Result<(), UsageError> {
+        let Some(row) = spec_by_name(param) else { return Ok(()) };
+        for &v in values {
+            row.check_for(v, body).map_err(|e| grid_error(flag, &typed(flag), &e, what))?;
+        }
+        Ok(())
+    };
+    check("propulsion", &spec.propulsion, "propulsion", None)?;
+    check("axial-shift", &spec.axial_shift, "axial-shift", None)?;
+    if let Kind::Single(st) = spec.kind {
+        check("intensity", &spec.intensity, st.name(), Some(st.name()))?;
+    }
+    Ok(())
 }
 
 pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
@@ -53,10 +75,10 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
                 "strategy" => "bending | lateral-force | lateral-shift".into(),
                 "pair" => PAIR_FORM.into(),
                 "opposed" => OPPOSED_FORM.into(),
-                "axial-shift" => "A[,B,...] cm".into(),
+                "axial-shift" => "A[,B,...] cm, or A:B:N".into(),
                 "shard" => "K/N with 1 <= K <= N".into(),
                 "out" => "a file path (.csv, or .json for JSON)".into(),
-                _ => RANGE_FORM.into(),
+                _ => GRID_FORM.into(),
             }))
         } else {
             model_option(name)
@@ -89,7 +111,7 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
         (None, None, None) => return Err(usage("missing --strategy, --pair or --opposed: valid range is one of bending, lateral-force, lateral-shift, or two joined by + such as bending+lateral-force".into())),
         _ => return Err(usage("give one of --strategy, --pair and --opposed, not several".into())),
     };
-    let propulsion = range("propulsion", &need("propulsion", RANGE_FORM)?)?;
+    let propulsion = range("propulsion", &need("propulsion", GRID_FORM)?)?;
     let (intensity, s) = match kind {
         Kind::Single(_) => {
             for n in ["t", "s"] {
@@ -97,21 +119,23 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
                     return Err(usage(format!("--{n} is for --pair and --opposed sweeps; a --strategy sweep takes --intensity")));
                 }
             }
-            (range("intensity", &need("intensity", RANGE_FORM)?)?, vec![])
+            (range("intensity", &need("intensity", GRID_FORM)?)?, vec![])
         }
         Kind::Pair(..) | Kind::Opposed(..) => {
             if get("intensity").is_some() {
                 return Err(usage("--intensity is for --strategy sweeps; a --pair or --opposed sweep takes --t and --s".into()));
             }
-            (range("t", &need("t", RANGE_FORM)?)?, range("s", &need("s", RANGE_FORM)?)?)
+            (range("t", &need("t", GRID_FORM)?)?, range("s", &need("s", GRID_FORM)?)?)
         }
     };
     let axial_text = need("axial-shift", "A[,B,...] cm")?;
-    let axial_shift = axial_text.split(',').map(|x| parse_number("axial-shift", x, "[0, 2] cm")).collect::<Result<Vec<f64>, _>>()?;
+    let axial_shift = parse_axis("axial-shift", &axial_text)
+        .map_err(|_| invalid("axial-shift", &axial_text, &format!("A[,B,...] or A:B:N, numbers in {}", spec(ParamId::AxialShift).range_text())))?;
     let shard = get("shard").map(|t| parse_shard(&t)).transpose()?;
     let out = PathBuf::from(need("out", "a file path")?);
     let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift, base };
-    spec.validate().map_err(|e| usage(e.to_string()))?;
+    check_axes(&spec, &|flag| get(flag).unwrap_or_default())?;
+    spec.validate().map_err(|e| as_typed(e, &pairs))?;
     Ok(SweepArgs { spec, shard, out })
 }
 
@@ -139,7 +163,7 @@ pub fn parse_figures(args: &[String]) -> Result<FiguresArgs, UsageError> {
         Some(t) => {
             let g = parse_number("grid", &t, "[4, 100] cells per side")?;
             if !(g.fract() == 0.0 && (4.0..=100.0).contains(&g)) {
-                return Err(usage(format!("invalid grid = {g}: valid range is [4, 100] cells per side (a whole number)")));
+                return Err(out_of_range("grid", &t, "[4, 100] cells per side (a whole number)"));
             }
             g as usize
         }
@@ -156,7 +180,7 @@ pub fn sweep(a: &SweepArgs) -> i32 {
     let total = cells.iter().filter(|c| sweep::in_shard(c.index, a.shard)).count();
     let shard = a.shard.map_or(String::new(), |(k, n)| format!(" (shard {k}/{n})"));
     let two = a.spec.kind.two().is_some();
-    eprintln!(
+    note!(
         "quadturn sweep: {}, {} propulsion x {} {} x {}{} axial shift = {} cells{shard} on {} threads -> {}",
         a.spec.kind.label(),
         a.spec.propulsion.len(),
@@ -168,32 +192,48 @@ pub fn sweep(a: &SweepArgs) -> i32 {
         rayon::current_num_threads(),
         a.out.display()
     );
+    // Opened before the work: a bad path fails now, not after hours. About 400 bytes a row.
+    let per_row = if is_json(&a.out) { 1600 } else { 400 };
+    let out = match OutputFile::create(&a.out, (total * per_row) as u64) {
+        Ok(f) => f,
+        Err(e) => {
+            note!("quadturn: cannot write {}: {e}", a.out.display());
+            return 1;
+        }
+    };
     let progress = Progress::new("sweep");
     let results = match sweep::run(&a.spec, a.shard, &|d, t| progress.update(d, t)) {
         Ok(r) => r,
         Err(e) => {
-            eprintln!("quadturn: {e}");
+            note!("quadturn: {e}");
             return 2;
         }
     };
     let stable = results.iter().filter(|r| r.stable).count();
-    if let Err(e) = write_atomic(&a.out, &sweep_file::render(&a.spec, a.shard, &results, is_json(&a.out))) {
-        eprintln!("quadturn: cannot write {}: {e}", a.out.display());
+    if let Err(e) = out.commit(&sweep_file::render(&a.spec, a.shard, &results, is_json(&a.out))) {
+        note!("quadturn: cannot write {}: {e}", a.out.display());
         return 1;
     }
-    eprintln!("quadturn sweep: {stable} of {} cells stable; wrote {}", results.len(), a.out.display());
+    note!("quadturn sweep: {stable} of {} cells stable; wrote {}", results.len(), a.out.display());
     0
 }
 
 /// Shard files put back together in the sweep's order (`sweep_file::merge`, which refuses a
 /// broken set with exit code 2).
 pub fn merge(a: &MergeArgs) -> i32 {
+    let out = match OutputFile::create(&a.out, 0) {
+        Ok(f) => f,
+        Err(e) => {
+            note!("quadturn: cannot write {}: {e}", a.out.display());
+            return 1;
+        }
+    };
     let mut files = Vec::with_capacity(a.inputs.len());
     for path in &a.inputs {
         match std::fs::read_to_string(path) {
             Ok(t) => files.push((path.display().to_string(), t)),
             Err(e) => {
-                eprintln!("quadturn: cannot read {}: {e}", path.display());
+                note!("quadturn: cannot read {}: {e}", path.display());
                 return 1;
             }
         }
@@ -201,26 +241,26 @@ pub fn merge(a: &MergeArgs) -> i32 {
     let text = match sweep_file::merge(&files, is_json(&a.out)) {
         Ok(t) => t,
         Err(e) => {
-            eprintln!("quadturn: merge refused: {e}");
+            note!("quadturn: merge refused: {e}");
             return 2;
         }
     };
-    if let Err(e) = write_atomic(&a.out, &text) {
-        eprintln!("quadturn: cannot write {}: {e}", a.out.display());
+    if let Err(e) = out.commit(&text) {
+        note!("quadturn: cannot write {}: {e}", a.out.display());
         return 1;
     }
-    eprintln!("quadturn merge: {} files -> {}", a.inputs.len(), a.out.display());
+    note!("quadturn merge: {} files -> {}", a.inputs.len(), a.out.display());
     0
 }
 
 pub fn figures(a: &FiguresArgs) -> i32 {
     match crate::experiments::figures::generate(&a.out, a.grid) {
         Ok(report) => {
-            eprintln!("{report}");
+            note!("{report}");
             0
         }
         Err(e) => {
-            eprintln!("quadturn: {e}");
+            note!("quadturn: {e}");
             1
         }
     }

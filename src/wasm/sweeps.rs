@@ -107,7 +107,7 @@ pub fn panel_plan(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request
         maxima: Strategy::ALL.iter().map(|s| (s.name(), s.max_for(&spec.base.body))).collect(),
         speed_per_dyn: speed_per_dyn(&spec.base.body),
         columns,
-        identity: Identity::new(&spec, None, cells.len()),
+        identity: Identity::planned(&spec, None),
         csv_header: CSV_HEADER,
     })
 }
@@ -152,7 +152,8 @@ pub fn panel_csv(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request:
     if let Some(w) = indexed.windows(2).find(|w| w[0].0 == w[1].0) {
         return Err(js_err(format!("invalid rows: cell {} given twice", w[0].0)));
     }
-    Ok(sweep_file::csv_file(&Identity::new(&spec, None, indexed.len()), indexed.into_iter().map(|(_, r)| r)))
+    let rows: Vec<String> = indexed.into_iter().map(|(_, r)| r).collect();
+    Ok(sweep_file::csv_file(&spec, None, &rows))
 }
 
 /// The heatmap colour of `x` as 0xRRGGBB: `sequential` (viridis, x in [0, 1]) or `diverging`

@@ -1,0 +1,66 @@
+//! The files of one `quadturn figures` run: filled in a fresh directory beside the output
+//! (`output::OutputDir`) and renamed into place at the end, so that an interrupted run leaves the
+//! earlier one whole; each CSV (and the index, as an HTML comment) starts with the run's
+//! identity line, so that files of two runs are told apart:
+//!
+//! ```text
+//! # quadturn-figures version=0.1.0 grid=40 files=17 digest=0f3a5c...
+//! ```
+//!
+//! `digest` is the FNV-1a hash of every data file of the run (names and contents, in name
+//! order, without their identity lines): the same on every file of one run, and another for a
+//! run with other numbers.
+
+use crate::experiments::sweep_file::digest;
+use crate::output::OutputDir;
+use std::cell::RefCell;
+use std::path::Path;
+
+/// The first word of a figure file's identity line.
+pub const MAGIC: &str = "quadturn-figures";
+
+/// The run's files as they are made: SVGs written into the fresh directory at once, data files
+/// kept until `finish` knows the run's digest.
+pub struct RunFiles {
+    dir: OutputDir,
+    grid: usize,
+    data: RefCell<Vec<(String, String)>>,
+}
+
+impl RunFiles {
+    /// The fresh directory beside `out`; fails at once if `out` cannot be written.
+    pub fn create(out: &Path, grid: usize) -> Result<RunFiles, String> {
+        let dir = OutputDir::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+        Ok(RunFiles { dir, grid, data: RefCell::new(Vec::new()) })
+    }
+
+    /// Where a figure (SVG) is drawn.
+    pub fn path(&self, name: &str) -> std::path::PathBuf {
+        self.dir.path().join(name)
+    }
+
+    /// A data file (CSV) or the index (`README.md`), written with the identity line at the end.
+    pub fn add(&self, name: &str, text: &str) -> Result<(), String> {
+        self.data.borrow_mut().push((name.to_string(), text.to_string()));
+        Ok(())
+    }
+
+    /// The identity line of this run's data.
+    fn identity(&self) -> String {
+        let mut data = self.data.borrow().clone();
+        data.sort();
+        let parts: Vec<String> = data.iter().flat_map(|(n, t)| [n.clone(), t.clone()]).collect();
+        format!("{MAGIC} version={} grid={} files={} digest={}", env!("CARGO_PKG_VERSION"), self.grid, data.len(), digest(parts.iter().map(String::as_str)))
+    }
+
+    /// Write the data files with the identity line and put the directory in place.
+    pub fn finish(self) -> Result<(), String> {
+        let id = self.identity();
+        for (name, text) in self.data.borrow().iter() {
+            let line = if name.ends_with(".md") { format!("<!-- {id} -->\n") } else { format!("# {id}\n") };
+            std::fs::write(self.dir.path().join(name), line + text).map_err(|e| format!("cannot write {name}: {e}"))?;
+        }
+        let target = self.dir.target().to_path_buf();
+        self.dir.commit().map_err(|e| format!("cannot put the figures in place at {}: {e}", target.display()))
+    }
+}
