@@ -1,39 +1,48 @@
-//! A sweep's results as numpy columns. The columns are the CLI's CSV schema itself
-//! (`sweep::CSV_HEADER`, each row from `sweep::csv_row`), split and converted, so they are
-//! exactly the CLI's, value for value, and follow any change of that schema. A column is bool
-//! if every value is `true` or `false`; float64 if every value is a number or empty (NaN; so
-//! also a column with no value at all, as pandas reads it); otherwise text (an object array of
-//! str, None where empty). One column is added: the steadiness verdict computed here
+//! Results as numpy columns. A sweep's columns are the CLI's CSV schema itself
+//! (`sweep::CSV_HEADER`, each row from `sweep::csv_row`), split and converted by the type the
+//! schema gives each column (`sweep_file::column_kind`): so they are exactly the CLI's, value for
+//! value, and follow any change of that schema. Whole numbers (`cell`, `strides_*`) are int64,
+//! numbers float64 (NaN where the CSV is empty), true/false bool, names (`failure`) an object
+//! array of str (None where empty). One column is added: the steadiness verdict computed here
 //! (`CellResult::steady_curvature`).
+//!
+//! A run's footfall record is columns too, one row per event, a few dozen bytes each (a list of
+//! dicts took some 700).
 
 use numpy::PyArray1;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyString};
 use quadturn::experiments::sweep::{csv_row, CellResult, CSV_HEADER};
+use quadturn::experiments::sweep_file::{column_kind, ColumnKind};
+use quadturn::model::geometry::Limb;
+use quadturn::model::limbs::{LimbEvent, Transition};
 
 /// Name of the added column: the curvature of a stable, steady turn, NaN otherwise (1/cm).
 pub const STEADY: &str = "steady_curvature";
 
-fn is_bool(v: &str) -> bool {
-    v == "true" || v == "false"
+/// An object array of the strings `names[index(i)]`, each name one shared Python string.
+fn names<'py>(py: Python<'py>, names: &[&str], index: impl Iterator<Item = usize>) -> Bound<'py, PyAny> {
+    let strings: Vec<Py<PyAny>> = names.iter().map(|n| PyString::intern(py, n).into_any().unbind()).collect();
+    PyArray1::from_vec(py, index.map(|i| strings[i].clone_ref(py)).collect()).into_any()
 }
 
-fn is_number(v: &str) -> bool {
-    v.is_empty() || v.parse::<f64>().is_ok()
-}
-
-/// One column of the CSV values `values` as a numpy array.
-fn column<'py>(py: Python<'py>, values: &[&str]) -> Bound<'py, PyAny> {
-    if !values.is_empty() && values.iter().all(|v| is_bool(v)) {
-        PyArray1::from_vec(py, values.iter().map(|v| *v == "true").collect()).into_any()
-    } else if values.iter().all(|v| is_number(v)) {
-        PyArray1::from_vec(py, values.iter().map(|v| v.parse().unwrap_or(f64::NAN)).collect()).into_any()
-    } else {
-        let objects: Vec<Py<PyAny>> =
-            values.iter().map(|v| if v.is_empty() { py.None() } else { pyo3::types::PyString::new(py, v).into_any().unbind() }).collect();
-        PyArray1::from_vec(py, objects).into_any()
-    }
+/// One column of the CSV values `values`, as its kind reads.
+fn column<'py>(py: Python<'py>, name: &str, values: &[&str]) -> PyResult<Bound<'py, PyAny>> {
+    let bad = |v: &str| PyRuntimeError::new_err(format!("column {name}: '{v}' is not of its kind (a bug: please report it)"));
+    Ok(match column_kind(name) {
+        ColumnKind::Integer => PyArray1::from_vec(py, values.iter().map(|v| v.parse::<i64>().map_err(|_| bad(v))).collect::<PyResult<Vec<i64>>>()?).into_any(),
+        ColumnKind::Boolean => PyArray1::from_vec(py, values.iter().map(|v| *v == "true").collect()).into_any(),
+        ColumnKind::Number => PyArray1::from_vec(
+            py,
+            values.iter().map(|v| if v.is_empty() { Ok(f64::NAN) } else { v.parse::<f64>().map_err(|_| bad(v)) }).collect::<PyResult<Vec<f64>>>()?,
+        )
+        .into_any(),
+        ColumnKind::Text => {
+            let objects: Vec<Py<PyAny>> = values.iter().map(|v| if v.is_empty() { py.None() } else { PyString::new(py, v).into_any().unbind() }).collect();
+            PyArray1::from_vec(py, objects).into_any()
+        }
+    })
 }
 
 /// The columns of `results`, in the CSV's order, then `steady_curvature`.
@@ -52,9 +61,29 @@ pub fn columns<'py>(py: Python<'py>, results: &[CellResult]) -> PyResult<Bound<'
     }
     let out = PyDict::new(py);
     for (name, values) in header.iter().zip(&by_column) {
-        out.set_item(name, column(py, values))?;
+        out.set_item(name, column(py, name, values)?)?;
     }
     let steady: Vec<f64> = results.iter().map(|r| r.steady_curvature().unwrap_or(f64::NAN)).collect();
     out.set_item(STEADY, PyArray1::from_vec(py, steady))?;
+    Ok(out)
+}
+
+/// A footfall record as columns: limb (LF, RF, LH, RH), kind (touchdown, liftoff_unloaded,
+/// liftoff_extended), t (s), paw_x, paw_y, com_x, com_y (world positions, cm), path (cm).
+pub fn footfall_columns<'py>(py: Python<'py>, events: &[LimbEvent]) -> PyResult<Bound<'py, PyDict>> {
+    let kinds = [Transition::Touchdown, Transition::LiftoffUnloaded, Transition::LiftoffExtended];
+    let kind_names: Vec<String> = kinds.iter().map(|k| serde_json::to_value(k).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()).collect();
+    let kind_names: Vec<&str> = kind_names.iter().map(String::as_str).collect();
+    let limb_names: Vec<&str> = Limb::ALL.iter().map(|l| l.name()).collect();
+    let out = PyDict::new(py);
+    out.set_item("limb", names(py, &limb_names, events.iter().map(|e| e.limb.index())))?;
+    out.set_item("kind", names(py, &kind_names, events.iter().map(|e| kinds.iter().position(|k| *k == e.kind).unwrap_or(0))))?;
+    let number = |f: &dyn Fn(&LimbEvent) -> f64| PyArray1::from_vec(py, events.iter().map(f).collect());
+    out.set_item("t", number(&|e| e.t))?;
+    out.set_item("paw_x", number(&|e| e.paw.x))?;
+    out.set_item("paw_y", number(&|e| e.paw.y))?;
+    out.set_item("com_x", number(&|e| e.com.x))?;
+    out.set_item("com_y", number(&|e| e.com.y))?;
+    out.set_item("path", number(&|e| e.path))?;
     Ok(out)
 }

@@ -4,10 +4,12 @@
 //! `SweepSpec`, controls), calls the layers below, and returns their results through serde
 //! (pythonize) or as numpy columns of the CLI's CSV schema. Every `ParamError` becomes a
 //! `ValueError` with its one message style; the long calls (`run`, `sweep`,
-//! `Simulation.advance`) release the GIL.
+//! `Simulation.advance`) release the GIL and stop at Ctrl-C (`interrupt`). `cli` is the
+//! `quadturn` command itself, for the console script of the wheel.
 
 mod columns;
 mod convert;
+mod interrupt;
 mod readings;
 mod simulation;
 mod sweep;
@@ -17,7 +19,10 @@ use pyo3::prelude::*;
 /// quadturn's native core (use the `quadturn` package, which wraps it).
 #[pymodule]
 mod _quadturn {
+    use crate::columns::footfall_columns;
     use crate::convert::{given_text, optional_number, params_from, py_name, value_error, Accept};
+    use crate::interrupt::{check, interruptible};
+    use pyo3::exceptions::PyRuntimeError;
     use pyo3::prelude::*;
     use pyo3::types::{PyDict, PyList};
     use pythonize::pythonize;
@@ -31,7 +36,14 @@ mod _quadturn {
     use crate::simulation::Simulation;
 
     #[pymodule_export]
-    use crate::sweep::run_sweep;
+    use crate::sweep::{merge_files, run_sweep, write_file};
+
+    /// The `quadturn` command line with these arguments (after the program's name): its exit
+    /// code. Output goes to the process's stdout and stderr, as from the native binary.
+    #[pyfunction]
+    fn cli(py: Python<'_>, argv: Vec<String>) -> i32 {
+        py.detach(|| quadturn::cli::main(&argv))
+    }
 
     /// The parameter table: one dict per parameter with name (Python's spelling), cli_name,
     /// symbol (the paper's), unit, default, range (text), meaning, min, max, min_exclusive,
@@ -78,10 +90,11 @@ mod _quadturn {
     }
 
     /// One run of the paper's protocol (`quadturn.run` documents it): `values` by parameter
-    /// name, `duration` the total simulated time (s) or None for the protocol's own.
+    /// name, `duration` the total simulated time (s) or None for the protocol's own, `footfalls`
+    /// whether to return the footfall record (as columns).
     #[pyfunction]
-    #[pyo3(signature = (values=None, duration=None))]
-    fn run<'py>(py: Python<'py>, values: Option<&Bound<'py, PyDict>>, duration: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyDict>> {
+    #[pyo3(signature = (values=None, duration=None, footfalls=true))]
+    fn run<'py>(py: Python<'py>, values: Option<&Bound<'py, PyDict>>, duration: Option<&Bound<'py, PyAny>>, footfalls: bool) -> PyResult<Bound<'py, PyDict>> {
         let parsed = params_from(values, Accept::Everything)?;
         if !parsed.has(ParamId::Propulsion) {
             return Err(value_error(format!("missing propulsion: valid range is {}", spec(ParamId::Propulsion).range_text())));
@@ -98,15 +111,27 @@ mod _quadturn {
             None => default,
         };
         let params = parsed.params;
-        let outcome = py.detach(|| protocol::run(&params, &protocol)).map_err(|e| parsed.error(e))?;
+        let outcome = interruptible(py, |stop| protocol::run_cancellable(&params, &protocol, &check(stop)))?
+            .map_err(|e| parsed.error(e))?
+            .ok_or_else(|| PyRuntimeError::new_err("quadturn: the run was stopped"))?;
+        let mut outcome = outcome;
+        let events = std::mem::take(&mut outcome.footfalls);
         let out = pythonize(py, &outcome)?.cast_into::<PyDict>()?;
         out.set_item("steady_curvature", outcome.steady_curvature())?;
-        out.set_item("footfalls", pythonize(py, &outcome.footfalls)?)?;
+        if footfalls {
+            out.set_item("footfalls", footfall_columns(py, &events)?)?;
+        } else {
+            out.set_item("footfalls", py.None())?;
+        }
         Ok(out)
     }
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        // numpy's C API, loaded now: loaded at the first result instead, it is an import that a
+        // pending Ctrl-C interrupts, and rust-numpy answers that with a panic.
+        m.py().import("numpy")?;
+        let _ = numpy::PyArray1::<f64>::zeros(m.py(), [0], false);
         m.add("MAX_PUSH", MAX_PUSH)?;
         m.add("CONTROL_PERIOD", CONTROL_PERIOD)?;
         // The grid of the paper's figures as `quadturn figures` draws them.

@@ -3,7 +3,9 @@
 //! by `advance` or `step` (without the GIL), pushes are impulses, and the state, the limbs'
 //! phases, the snapshot, the footfall record and the failure are read back.
 
+use crate::columns::footfall_columns;
 use crate::convert::{invalid, number, params_from, py_name, value_error, Accept, Parsed};
+use crate::interrupt::{check, interruptible};
 use glam::DVec2;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -15,6 +17,9 @@ use quadturn::model::protocol::Protocol;
 
 /// Longest `advance` in one call (s): as long as the longest run the CLI takes.
 const MAX_ADVANCE: f64 = 1e5;
+
+/// Advances longer than this (simulated s) run where Ctrl-C stops them.
+const INTERRUPTIBLE_FROM: f64 = 1.0;
 
 /// The model stepping under your control: a planar body on four limbs, from Eqs. 1-6 of the
 /// paper. Units are CGS: cm, g, s, dyn, rad; world frame x, y with yaw counter-clockwise from x.
@@ -75,7 +80,8 @@ impl Simulation {
     }
 
     /// Advance by `seconds` of simulated time (s, 0 to 100000), in integration steps of at
-    /// most `dt`; events inside a step are located and applied there. Stops at a fall.
+    /// most `dt`; events inside a step are located and applied there. Stops at a fall; Ctrl-C
+    /// stops it between two steps (KeyboardInterrupt, the model where it got to).
     fn advance(&mut self, py: Python<'_>, seconds: &Bound<'_, PyAny>) -> PyResult<()> {
         let range = format!("[0, {MAX_ADVANCE}] s");
         let d = number("seconds", seconds, &range)?;
@@ -83,8 +89,13 @@ impl Simulation {
             return Err(invalid("seconds", seconds, &range));
         }
         let sim = &mut self.sim;
-        py.detach(|| sim.advance(d));
-        Ok(())
+        // A short advance (a controller's tick) returns in well under a millisecond; a long one
+        // runs where Ctrl-C can stop it, between two steps.
+        if d <= INTERRUPTIBLE_FROM {
+            py.detach(|| sim.advance(d));
+            return Ok(());
+        }
+        interruptible(py, |stop| sim.advance_until_stopped(d, &check(stop)))
     }
 
     /// Advance by one integration step of `dt` seconds.
@@ -179,13 +190,14 @@ impl Simulation {
         Ok(pythonize(py, &self.sim.snapshot())?)
     }
 
-    /// The footfall record from event number `start` on (0: all of it), in time order: each
-    /// event has limb, kind (touchdown, liftoff_unloaded, liftoff_extended), t (s), paw and com
-    /// (world positions, cm) and path (cm). Read new events with `footfalls(len(seen))`.
+    /// The footfall record from event number `start` on (0: all of it), in time order, as numpy
+    /// columns of one row per event: limb (LF, RF, LH, RH), kind (touchdown, liftoff_unloaded,
+    /// liftoff_extended), t (s), paw_x, paw_y, com_x, com_y (world positions, cm) and path (cm).
+    /// Read new events with `footfalls(n)`, n the events read so far.
     #[pyo3(signature = (start=0))]
-    fn footfalls<'py>(&self, py: Python<'py>, start: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn footfalls<'py>(&self, py: Python<'py>, start: usize) -> PyResult<Bound<'py, PyDict>> {
         let events = self.sim.events();
-        Ok(pythonize(py, &events[start.min(events.len())..])?)
+        footfall_columns(py, &events[start.min(events.len())..])
     }
 
     /// None while the model stands; after a fall, when and why: time (s), reason,

@@ -67,7 +67,8 @@ def test_reproduce_fig8_gives_the_clis_fig8(cli, tmp_path):
     assert out.returncode == 0, out.stderr
     titles = {s["cli_name"]: s["title"] for s in quadturn.strategies()}
     best = {}
-    for r in csv.DictReader(open(tmp_path / "cli" / "fig6_cells.csv")):
+    # The figures' files start with their run's identity line, a comment.
+    for r in csv.DictReader(l for l in open(tmp_path / "cli" / "fig6_cells.csv") if not l.startswith("#")):
         if r["steady"] != "true" or float(r["curvature"]) <= 0:
             continue
         key = (titles[r["strategy"]], (int(float(r["speed"]) // quadturn.FIGURE_SPEED_BIN) + 0.5) * quadturn.FIGURE_SPEED_BIN)

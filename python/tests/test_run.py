@@ -4,6 +4,7 @@ import doctest
 import json
 import math
 
+import numpy as np
 import pytest
 
 import quadturn
@@ -38,29 +39,49 @@ def test_a_fall_is_a_result():
     assert r["stable"] is False
     assert r["failure_stage"] == "warmup" and r["failure_detail"]["reason"] == "support_lost"
     assert r["curvature"] is None and r["steady_curvature"] is None
-    assert r["footfalls"], "the record up to the fall"
+    assert len(r["footfalls"]["t"]) > 0, "the record up to the fall"
 
 
 def test_footfalls_are_the_record_the_measures_come_from():
     r = quadturn.run(propulsion=330, lateral_force=100, axial_shift=1)
-    events = r["footfalls"]
-    assert [e["t"] for e in events] == sorted(e["t"] for e in events)
-    assert {e["kind"] for e in events} == {"touchdown", "liftoff_unloaded", "liftoff_extended"}
+    f = r["footfalls"]
+    assert list(f) == ["limb", "kind", "t", "paw_x", "paw_y", "com_x", "com_y", "path"]
+    assert len({len(c) for c in f.values()}) == 1, "columns of one length"
+    assert f["t"].dtype == np.float64 and f["limb"].dtype == object
+    assert (np.diff(f["t"]) >= 0).all(), "in time order"
+    assert set(f["kind"]) == {"touchdown", "liftoff_unloaded", "liftoff_extended"}
+    assert set(f["limb"]) == {"LF", "RF", "LH", "RH"}
     for limb in ("LF", "RF", "LH", "RH"):
-        kinds = [e["kind"] == "touchdown" for e in events if e["limb"] == limb]
-        assert all(a != b for a, b in zip(kinds, kinds[1:])), f"{limb} alternates touchdown and liftoff"
-    for e in events:
-        assert len(e["paw"]) == 2 and len(e["com"]) == 2 and e["path"] >= 0
+        down = f["kind"][f["limb"] == limb] == "touchdown"
+        assert (down[1:] != down[:-1]).all(), f"{limb} alternates touchdown and liftoff"
+    assert (f["path"] >= 0).all()
     # The measured window's LF touchdowns give the stride frequency and the speed, exactly as
     # the model computes them.
     p = r["protocol"]
     t0 = p["warmup"] + p["ramp"] + p["settle"]
     t1 = p["warmup"] + p["ramp"] + p["settle"] + p["measure"]
-    lf = [e for e in events if e["limb"] == "LF" and e["kind"] == "touchdown" and t0 <= e["t"] <= t1]
-    span = lf[-1]["t"] - lf[0]["t"]
-    assert len(lf) - 1 == r["strides_measured"]
-    assert (len(lf) - 1) / span == r["stride_frequency"]
-    assert (lf[-1]["path"] - lf[0]["path"]) / span == r["speed"]
+    lf = (f["limb"] == "LF") & (f["kind"] == "touchdown") & (f["t"] >= t0) & (f["t"] <= t1)
+    t, path = f["t"][lf].tolist(), f["path"][lf].tolist()
+    span = t[-1] - t[0]
+    assert len(t) - 1 == r["strides_measured"]
+    assert (len(t) - 1) / span == r["stride_frequency"]
+    assert (path[-1] - path[0]) / span == r["speed"]
+    # The footfall diagram's bars: every stance from its touchdown to its liftoff.
+    bars = quadturn.stances(f)
+    assert list(bars) == ["limb", "touchdown", "liftoff", "liftoff_kind"]
+    done = ~np.isnan(bars["liftoff"])
+    assert (bars["liftoff"][done] > bars["touchdown"][done]).all() and (~done).sum() <= 4
+    assert len(bars["limb"]) == (f["kind"] == "touchdown").sum()
+    assert set(bars["liftoff_kind"][done]) <= {"liftoff_unloaded", "liftoff_extended"}
+
+
+def test_footfalls_can_be_left_out():
+    with_record = quadturn.run(propulsion=330, axial_shift=1)
+    without = quadturn.run(propulsion=330, axial_shift=1, footfalls=False)
+    assert without["footfalls"] is None
+    assert {k: v for k, v in without.items() if k != "footfalls"} == {k: v for k, v in with_record.items() if k != "footfalls"}
+    with pytest.raises(ValueError, match=r"^invalid footfalls = 'no': valid range is True or False$"):
+        quadturn.run(propulsion=330, footfalls="no")
 
 
 def test_steadiness_is_the_model_verdict():
@@ -71,7 +92,8 @@ def test_steadiness_is_the_model_verdict():
 def test_cli_names_are_accepted():
     a = quadturn.run(**{"propulsion": 330, "lateral-force": 100, "axial-shift": 1})
     b = quadturn.run(330, lateral_force=100, axial_shift=1)
-    assert a == b
+    assert {k: v for k, v in a.items() if k != "footfalls"} == {k: v for k, v in b.items() if k != "footfalls"}
+    assert all((a["footfalls"][c] == b["footfalls"][c]).all() for c in a["footfalls"])
 
 
 BAD = [

@@ -3,6 +3,7 @@
 import copy
 import math
 
+import numpy as np
 import pytest
 
 import quadturn
@@ -17,7 +18,8 @@ def test_stepping_as_the_protocol_does_gives_its_footfalls_bit_for_bit():
     total = p["warmup"] + p["ramp"] + p["settle"] + p["measure"]
     for k in range(math.ceil(total / quadturn.CONTROL_PERIOD)):
         sim.advance(min((k + 1) * quadturn.CONTROL_PERIOD, total) - sim.time)
-    assert sim.footfalls() == r["footfalls"]
+    mine, theirs = sim.footfalls(), r["footfalls"]
+    assert list(mine) == list(theirs) and all(np.array_equal(mine[c], theirs[c]) for c in mine)
     assert sim.time == r["duration"]
     assert sim.params == r["params"]
 
@@ -34,9 +36,11 @@ def test_state_phases_snapshot_and_footfalls():
     assert snap["t"] == sim.time and len(snap["limbs"]) == 4 and len(snap["support"]) >= 2
     assert [l["phase"] for l in snap["limbs"]] == list(sim.phases.values())
     events = sim.footfalls()
-    assert events and events[-1]["t"] <= sim.time
-    assert sim.footfalls(len(events) - 1) == events[-1:]
-    assert sim.footfalls(10**6) == []
+    n = len(events["t"])
+    assert n > 0 and events["t"][-1] <= sim.time
+    last = sim.footfalls(n - 1)
+    assert all(list(last[c]) == list(events[c][-1:]) for c in events)
+    assert all(len(c) == 0 for c in sim.footfalls(10**6).values())
     before = sim.time
     sim.step()
     assert sim.time == before + sim.dt
@@ -100,11 +104,12 @@ def test_warm_up_starts_from_steady_straight_walking():
     assert sim.controls["lateral_force"] == 100 and sim.failure is None
     # The protocol's warm-up, stepped in one piece rather than in its control ticks: the same
     # footfalls to rounding.
-    warm = [e for e in run["footfalls"] if e["t"] <= run["protocol"]["warmup"]]
+    f = run["footfalls"]
+    warm = f["t"] <= run["protocol"]["warmup"]
     mine = sim.footfalls()
-    assert [(e["limb"], e["kind"]) for e in mine] == [(e["limb"], e["kind"]) for e in warm]
-    for a, b in zip(mine, warm):
-        assert abs(a["t"] - b["t"]) < 1e-9 and math.dist(a["com"], b["com"]) < 1e-9
+    assert list(zip(mine["limb"], mine["kind"])) == list(zip(f["limb"][warm], f["kind"][warm]))
+    assert np.abs(mine["t"] - f["t"][warm]).max() < 1e-9
+    assert np.hypot(mine["com_x"] - f["com_x"][warm], mine["com_y"] - f["com_y"][warm]).max() < 1e-9
     yaw = sim.state["yaw"]
     sim.advance(3.0)
     assert sim.state["yaw"] > yaw + 0.3 and sim.failure is None

@@ -7,8 +7,8 @@ use super::args::{
     apply_model_option, as_typed, grid_error, invalid, model_option, model_option_names, out_of_range, parse_number, parse_shard, scan, Arg, UsageError,
 };
 use crate::experiments::sweep::{self, Kind, Strategy, SweepSpec};
-use crate::experiments::sweep_file::{self, parse_axis, GRID_FORM};
-use crate::model::params::{spec, spec_by_name, ParamId, Params};
+use crate::experiments::sweep_file::{self, axis_error, parse_axis, GRID_FORM};
+use crate::model::params::{spec, ParamId, Params};
 use crate::output::{OutputFile, Progress};
 use std::path::{Path, PathBuf};
 
@@ -46,25 +46,6 @@ fn strategy(name: &str, text: &str) -> Result<Strategy, UsageError> {
 
 fn range(name: &str, text: &str) -> Result<Vec<f64>, UsageError> {
     Ok(parse_axis(name, text)?)
-}
-
-/// A grid's values checked one by one against the parameter each sets, so that an error names
-/// the option as typed (`--intensity 0:600:8`), not the control of one cell.
-fn check_axes(spec: &SweepSpec, typed: &dyn Fn(&str) -> String) -> Result<(), UsageError> {
-    let body = &spec.base.body;
-    let check = |flag: &str, values: &[f64], param: &str, what: Option<&str>| -> Result<(), UsageError> {
-        let Some(row) = spec_by_name(param) else { return Ok(()) };
-        for &v in values {
-            row.check_for(v, body).map_err(|e| grid_error(flag, &typed(flag), &e, what))?;
-        }
-        Ok(())
-    };
-    check("propulsion", &spec.propulsion, "propulsion", None)?;
-    check("axial-shift", &spec.axial_shift, "axial-shift", None)?;
-    if let Kind::Single(st) = spec.kind {
-        check("intensity", &spec.intensity, st.name(), Some(st.name()))?;
-    }
-    Ok(())
 }
 
 pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
@@ -134,7 +115,9 @@ pub fn parse_sweep(args: &[String]) -> Result<SweepArgs, UsageError> {
     let shard = get("shard").map(|t| parse_shard(&t)).transpose()?;
     let out = PathBuf::from(need("out", "a file path")?);
     let spec = SweepSpec { kind, propulsion, intensity, s, axial_shift, base };
-    check_axes(&spec, &|flag| get(flag).unwrap_or_default())?;
+    if let Some(e) = axis_error(&spec) {
+        return Err(grid_error(e.axis, &get(e.axis).unwrap_or_default(), &e.error, e.strategy.map(|s| s.name())));
+    }
     spec.validate().map_err(|e| as_typed(e, &pairs))?;
     Ok(SweepArgs { spec, shard, out })
 }

@@ -244,9 +244,14 @@ fn check_unit(name: &str, v: f64) -> Result<(), ParamError> {
 /// Run cells that share propulsion and axial shift, with one warm-up for all of them
 /// (`protocol::run_shared`), each under the default protocol.
 pub fn run_group(base: &Params, cells: &[Cell]) -> Result<Vec<CellResult>, ParamError> {
+    Ok(run_group_cancellable(base, cells, protocol::NEVER)?.unwrap_or_default())
+}
+
+/// [`run_group`], polling `stop` once per control tick: None when it said stop.
+pub fn run_group_cancellable(base: &Params, cells: &[Cell], stop: protocol::Stop) -> Result<Option<Vec<CellResult>>, ParamError> {
     let controls: Vec<Controls> = cells.iter().map(|c| c.controls).collect();
-    let outcomes = protocol::run_shared(base, &controls)?;
-    Ok(cells.iter().zip(&outcomes).map(|(c, o)| CellResult::new(*c, o)).collect())
+    let Some(outcomes) = protocol::run_shared_cancellable(base, &controls, stop)? else { return Ok(None) };
+    Ok(Some(cells.iter().zip(&outcomes).map(|(c, o)| CellResult::new(*c, o)).collect()))
 }
 
 /// Which cells belong to shard `k` of `n` (1-based): every n-th cell, so that each shard gets
@@ -259,6 +264,17 @@ pub fn in_shard(index: usize, shard: Option<(usize, usize)>) -> bool {
 /// `progress(done, total)` is called as cells finish.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run(spec: &SweepSpec, shard: Option<(usize, usize)>, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<CellResult>, ParamError> {
+    Ok(run_cancellable(spec, shard, progress, protocol::NEVER)?.unwrap_or_default())
+}
+
+/// [`run`], polling `stop` once per control tick of every cell: None when it said stop.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_cancellable(
+    spec: &SweepSpec,
+    shard: Option<(usize, usize)>,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    stop: protocol::Stop,
+) -> Result<Option<Vec<CellResult>>, ParamError> {
     use rayon::prelude::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
     spec.validate()?;
@@ -278,15 +294,15 @@ pub fn run(spec: &SweepSpec, shard: Option<(usize, usize)>, progress: &(dyn Fn(u
     // Split big groups so that both cores stay busy: each chunk does its own warm-up.
     let chunk = (total / (4 * rayon::current_num_threads().max(1))).clamp(4, 64);
     let chunks: Vec<&[Cell]> = groups.iter().flat_map(|g| g.chunks(chunk)).collect();
-    let results: Result<Vec<Vec<CellResult>>, ParamError> = chunks
+    let results: Result<Option<Vec<Vec<CellResult>>>, ParamError> = chunks
         .par_iter()
         .map(|g| {
-            let r = run_group(&spec.base, g);
+            let r = run_group_cancellable(&spec.base, g, stop);
             progress(done.fetch_add(g.len(), Ordering::Relaxed) + g.len(), total);
             r
         })
         .collect();
-    Ok(results?.into_iter().flatten().collect())
+    Ok(results?.map(|r| r.into_iter().flatten().collect()))
 }
 
 /// CSV columns, in order.

@@ -25,7 +25,7 @@
 //! `stable` consistent with `failure`, the digest as recorded. A BOM and CRLF line ends (as
 //! editors on Windows write them) are accepted.
 
-use crate::experiments::sweep::{self, csv_row, in_shard, linspace, Cell, CellResult, Kind, SweepSpec, CSV_HEADER};
+use crate::experiments::sweep::{self, csv_row, in_shard, linspace, Cell, CellResult, Kind, Strategy, SweepSpec, CSV_HEADER};
 use crate::model::dynamics::FailureReason;
 use crate::model::params::{spec_by_name, Controls, ParamError, Params, Variant, TABLE};
 use serde::{Deserialize, Serialize};
@@ -106,6 +106,31 @@ pub fn parse_axis(name: &str, text: &str) -> Result<Vec<f64>, ParamError> {
         return Err(bad());
     }
     Ok(values)
+}
+
+/// A grid value outside the range of the parameter it sets: which axis (`propulsion`,
+/// `intensity`, `axial-shift`), the error of the value, and the strategy an intensity sets.
+pub struct AxisError {
+    pub axis: &'static str,
+    pub error: ParamError,
+    pub strategy: Option<Strategy>,
+}
+
+/// The first grid value outside its parameter's range for the sweep's body, by axis, so that a
+/// front door names the axis as its caller gave it (`--intensity 0:600:8`) rather than the
+/// control of one cell. Pairs are checked by `SweepSpec::validate` (t and s in [0, 1]).
+pub fn axis_error(spec: &SweepSpec) -> Option<AxisError> {
+    let body = &spec.base.body;
+    let check = |axis: &'static str, values: &[f64], param: &str, strategy: Option<Strategy>| {
+        let row = spec_by_name(param)?;
+        values.iter().find_map(|&v| row.check_for(v, body).err()).map(|error| AxisError { axis, error, strategy })
+    };
+    check("propulsion", &spec.propulsion, "propulsion", None).or_else(|| check("axial-shift", &spec.axial_shift, "axial-shift", None)).or_else(|| {
+        match spec.kind {
+            Kind::Single(st) => check("intensity", &spec.intensity, st.name(), Some(st)),
+            _ => None,
+        }
+    })
 }
 
 /// The names a `base=` entry may have: the table's parameters and the readings (kebab case).
@@ -296,6 +321,14 @@ fn csv_text(id: &Identity, rows: &[String]) -> String {
     s
 }
 
+/// A field's text as a message quotes it: at most 40 characters (a file may hold anything).
+fn clip(text: &str) -> String {
+    match text.char_indices().nth(40) {
+        Some((i, _)) => format!("{}...", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
 /// One CSV row as serde reads it, by the header's names: the schema of `sweep::csv_row`.
 #[derive(Deserialize)]
 #[allow(non_snake_case)]
@@ -346,7 +379,7 @@ impl Row {
             None => None,
             Some(name) => Some(
                 serde_json::from_value::<FailureReason>(serde_json::Value::String(name.clone()))
-                    .map_err(|_| format!("invalid failure = '{}': valid range is {FAILURE_FORM}", crate::output::shortened(name)))?,
+                    .map_err(|_| format!("invalid failure = '{}': valid range is {FAILURE_FORM}", clip(name)))?,
             ),
         };
         let controls = Controls {
@@ -539,7 +572,7 @@ fn read_csv(name: &str, text: &str) -> Result<SweepFile, String> {
                 ColumnKind::Boolean => "true or false",
                 ColumnKind::Text => FAILURE_FORM,
             };
-            format!("{name}: line {line}: invalid {column} = '{}': valid range is {form}", crate::output::shortened(value))
+            format!("{name}: line {line}: invalid {column} = '{}': valid range is {form}", clip(value))
         })?;
         let r = row.result().map_err(|e| format!("{name}: line {line}: {e}"))?;
         check_result(&r, &cells).map_err(|e| format!("{name}: line {line}: {e}"))?;
@@ -695,7 +728,6 @@ pub fn merge(files: &[(String, String)], json: bool) -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiments::sweep::Strategy;
 
     fn spec() -> SweepSpec {
         SweepSpec {

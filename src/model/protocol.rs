@@ -236,13 +236,30 @@ impl Outcome {
     }
 }
 
+/// A check the protocol's loops poll once per control tick, from any thread: true stops the run
+/// where it is (a caller's interruption, such as Ctrl-C in Python).
+pub type Stop<'a> = &'a (dyn Fn() -> bool + Sync);
+
+/// The check of a run nobody stops.
+pub const NEVER: Stop<'static> = &|| false;
+
 /// Run the protocol at these parameters. With a turning asymmetry, the straight walk at the
 /// same propulsion and axial shift is finished from the same warm-up too: it is the baseline the
 /// turn is judged against (`Outcome::straight_baseline`).
 pub fn run(params: &Params, protocol: &Protocol) -> Result<Outcome, ParamError> {
-    let warm = warm_up(params, protocol)?;
-    let baseline = (!params.controls.is_straight()).then(|| Baseline::of(&finish(warm.clone(), &straight(params), protocol, None), params));
-    Ok(finish(warm, params, protocol, baseline))
+    run_until(params, protocol, NEVER)
+}
+
+/// [`run`], polling `stop` once per control tick: None when it said stop (the run cut short).
+pub fn run_cancellable(params: &Params, protocol: &Protocol, stop: Stop) -> Result<Option<Outcome>, ParamError> {
+    let outcome = run_until(params, protocol, stop)?;
+    Ok((!stop()).then_some(outcome))
+}
+
+fn run_until(params: &Params, protocol: &Protocol, stop: Stop) -> Result<Outcome, ParamError> {
+    let warm = warm_up_until(params, protocol, stop)?;
+    let baseline = (!params.controls.is_straight()).then(|| Baseline::of(&finish(warm.clone(), &straight(params), protocol, None, stop), params));
+    Ok(finish(warm, params, protocol, baseline, stop))
 }
 
 /// Runs of the default protocol at several controls that share propulsion and axial shift, with
@@ -251,6 +268,16 @@ pub fn run(params: &Params, protocol: &Protocol) -> Result<Outcome, ParamError> 
 /// what [`run`] gives alone. Controls turning right get their own (mirror-image) warm-up, and
 /// each side its own straight baseline.
 pub fn run_shared(base: &Params, controls: &[Controls]) -> Result<Vec<Outcome>, ParamError> {
+    run_shared_until(base, controls, NEVER)
+}
+
+/// [`run_shared`], polling `stop` once per control tick: None when it said stop.
+pub fn run_shared_cancellable(base: &Params, controls: &[Controls], stop: Stop) -> Result<Option<Vec<Outcome>>, ParamError> {
+    let outcomes = run_shared_until(base, controls, stop)?;
+    Ok((!stop()).then_some(outcomes))
+}
+
+fn run_shared_until(base: &Params, controls: &[Controls], stop: Stop) -> Result<Vec<Outcome>, ParamError> {
     let Some(first) = controls.first() else { return Ok(Vec::new()) };
     let p0 = Params { controls: *first, ..*base };
     let proto = Protocol::for_params(&p0);
@@ -266,16 +293,16 @@ pub fn run_shared(base: &Params, controls: &[Controls]) -> Result<Vec<Outcome>, 
         let side = usize::from(c.turn_sign() < 0.0);
         let w = match &warm[side] {
             Some(w) => w.clone(),
-            None => warm[side].insert(warm_up(&p, &proto)?).clone(),
+            None => warm[side].insert(warm_up_until(&p, &proto, stop)?).clone(),
         };
         let o = if c.is_straight() {
-            finish(w, &p, &proto, None)
+            finish(w, &p, &proto, None, stop)
         } else {
             let b = match baselines[side] {
                 Some(b) => b,
-                None => *baselines[side].insert(Baseline::of(&finish(w.clone(), &straight(&p), &proto, None), &p)),
+                None => *baselines[side].insert(Baseline::of(&finish(w.clone(), &straight(&p), &proto, None, stop), &p)),
             };
-            finish(w, &p, &proto, Some(b))
+            finish(w, &p, &proto, Some(b), stop)
         };
         out.push(o);
     }
@@ -337,13 +364,17 @@ fn tick_span(k: u64, protocol: &Protocol, tick: f64) -> (f64, f64) {
 
 /// Straight walking through the warm-up.
 pub fn warm_up(params: &Params, protocol: &Protocol) -> Result<WarmedUp, ParamError> {
+    warm_up_until(params, protocol, NEVER)
+}
+
+fn warm_up_until(params: &Params, protocol: &Protocol, stop: Stop) -> Result<WarmedUp, ParamError> {
     params.validate()?;
     protocol.validate()?;
     let start = Params { controls: params.controls.with_asymmetry_gain(0.0), ..*params };
     let mut sim = Simulation::with_start(&start, params.controls.turn_sign())?;
     let mut k = 0;
     let tick = control_period(&params.body);
-    while k < ticks(protocol, tick) && sim.failure().is_none() {
+    while k < ticks(protocol, tick) && sim.failure().is_none() && !stop() {
         let (t0, t1) = tick_span(k, protocol, tick);
         if protocol.gain(0.5 * (t0 + t1)) != 0.0 {
             break;
@@ -356,7 +387,7 @@ pub fn warm_up(params: &Params, protocol: &Protocol) -> Result<WarmedUp, ParamEr
 
 /// The rest of the protocol from a warm-up made for these parameters; `baseline` is the straight
 /// walk's verdict for a turn, None for a straight walk (its own baseline).
-fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option<Baseline>) -> Outcome {
+fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option<Baseline>, stop: Stop) -> Outcome {
     let WarmedUp { mut sim, next_tick } = warm;
     let full = params.controls;
     let mut gain = 0.0;
@@ -364,7 +395,7 @@ fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Option
     // different steps see the same input and converge to the same answer.
     let tick = control_period(&params.body);
     for k in next_tick..ticks(protocol, tick) {
-        if sim.failure().is_some() {
+        if sim.failure().is_some() || stop() {
             break;
         }
         let (t0, t1) = tick_span(k, protocol, tick);

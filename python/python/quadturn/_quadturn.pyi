@@ -3,9 +3,25 @@
 Units are CGS: cm, g, s, dyn, rad.
 """
 
-from typing import Any, Dict, List, Mapping, Optional, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, final
 
 import numpy as np
+
+__all__ = [
+    "Simulation",
+    "merge_files",
+    "run_sweep",
+    "write_file",
+    "cli",
+    "parameters",
+    "strategies",
+    "run",
+    "MAX_PUSH",
+    "CONTROL_PERIOD",
+    "FIGURE_PROPULSION",
+    "FIGURE_AXIAL_SHIFTS",
+    "FIGURE_SPEED_BIN",
+]
 
 #: Largest push impulse magnitude (g cm/s): 40 cm/s of velocity change for the default 25 g body.
 MAX_PUSH: float
@@ -20,7 +36,13 @@ FIGURE_SPEED_BIN: float
 
 def parameters() -> List[Dict[str, Any]]: ...
 def strategies() -> List[Dict[str, Any]]: ...
-def run(values: Optional[Mapping[str, Any]] = None, duration: Optional[float] = None) -> Dict[str, Any]: ...
+def run(values: Optional[Mapping[str, Any]] = None, duration: Optional[Any] = None, footfalls: bool = True) -> Dict[str, Any]: ...
+def merge_files(files: Sequence[Tuple[str, str]], json: bool) -> Tuple[str, Dict[str, np.ndarray], str, str]:
+    """Shards as (name, text) merged with the CLI's checks: label, columns, CSV, merged file."""
+def write_file(path: str, text: str) -> None:
+    """Write a file as the CLI does: whole or not at all, links followed, streams in place."""
+def cli(argv: Sequence[str]) -> int:
+    """The ``quadturn`` command line with these arguments: its exit code."""
 def run_sweep(
     *,
     strategy: Any = None,
@@ -35,6 +57,7 @@ def run_sweep(
     options: Optional[Mapping[str, Any]] = None,
 ) -> Tuple[str, Dict[str, np.ndarray], str]: ...
 
+@final
 class Simulation:
     """The model stepping under your control (world frame; cm, g, s, dyn, rad).
 
@@ -44,7 +67,7 @@ class Simulation:
     applies the turning controls given.
     """
 
-    def __init__(self, *, warm_up: bool = False, **parameters: Any) -> None: ...
+    def __new__(cls, *, warm_up: bool = False, **parameters: Any) -> Simulation: ...
     def advance(self, seconds: float) -> None:
         """Advance by ``seconds`` of simulated time (s, 0 to 100000); stops at a fall."""
     def step(self) -> None:
@@ -78,8 +101,9 @@ class Simulation:
         """Each limb's phase ("stance" or "swing") by limb: LF, RF, LH, RH."""
     def snapshot(self) -> Dict[str, Any]:
         """The full state for drawing or inspection (paws, loads, forces, support polygon...)."""
-    def footfalls(self, start: int = 0) -> List[Dict[str, Any]]:
-        """The footfall record from event number ``start`` on: limb, kind, t, paw, com, path."""
+    def footfalls(self, start: int = 0) -> Dict[str, np.ndarray]:
+        """The footfall record from event number ``start`` on, as numpy columns: limb, kind, t,
+        paw_x, paw_y, com_x, com_y, path."""
     @property
     def failure(self) -> Optional[Dict[str, Any]]:
         """None while standing; after a fall: time (s), reason, stance_limbs, text."""

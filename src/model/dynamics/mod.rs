@@ -278,6 +278,16 @@ impl Simulation {
         }
     }
 
+    /// [`Simulation::advance`] with `stop` polled before each step: true ends it where it is (a
+    /// caller's interruption, such as Ctrl-C in Python); the steps taken are `advance`'s.
+    pub fn advance_until_stopped(&mut self, duration: f64, stop: &dyn Fn() -> bool) {
+        let dt = self.params.numerics.dt;
+        let end = self.t + duration;
+        while self.failure.is_none() && self.t < end - 1e-12 && !stop() {
+            self.integrate(dt.min(end - self.t));
+        }
+    }
+
     /// Integrate over `h` seconds, stopping at each event inside to apply it.
     fn integrate(&mut self, h: f64) {
         let mut remaining = h;
