@@ -4,6 +4,7 @@
 #   ./build.sh serve    build, then serve dist/ on 127.0.0.1 (PORT, default 8000)
 #   ./build.sh test     the whole test suite: native, Python, wasm (Node), and the page in headless Chromium
 #   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), sweeps, CLI
+#   ./build.sh wheel    the Python package's portable wheel (abi3, manylinux2014) into dist/wheels/
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -65,23 +66,41 @@ need_python() {
     fi
 }
 
-# The Python package (python/): a venv under target/ with pytest and numpy from PyPI, the wheel
-# built as `pip install ./python` builds it (maturin from PyPI, in pip's build isolation), then
-# its tests, which compare it with target/release/quadturn bit for bit.
-test_python() {
+# The Python package's wheel as users get it, into directory $1: abi3 (one wheel for CPython 3.9
+# and later), manylinux2014 (glibc 2.17, so older Linux than this machine's), built by maturin
+# and linked by zig, both from PyPI (target/wheel-venv), and checked by auditwheel. Rust is
+# needed only here, to build it; MATURIN_NO_INSTALL_RUST keeps maturin from fetching a
+# toolchain of its own when cargo is missing.
+build_wheel() {
+    local out=$1 venv=target/wheel-venv
     need_python
-    local venv=target/python-venv
     [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-    "$venv/bin/python" -m pip install -q --disable-pip-version-check pytest numpy
-    rm -rf target/wheels
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check "maturin>=1.16,<2" ziglang auditwheel
+    rm -rf "$out"
     # Its own target directory: PyO3 and numpy widen the features of shared dependencies (syn,
     # num-traits), so building it in target/release would rebuild the CLI's crate each time.
-    CARGO_TARGET_DIR="$PWD/target/python" \
-        "$venv/bin/python" -m pip wheel -q --disable-pip-version-check --no-deps -w target/wheels ./python
+    PATH="$PWD/$venv/bin:$PATH" CARGO_TARGET_DIR="$PWD/target/python" MATURIN_NO_INSTALL_RUST=1 \
+        maturin build -q --release --locked --zig --compatibility manylinux2014 -m python/Cargo.toml --out "$out"
     local wheel
-    wheel=$(ls target/wheels/quadturn-*.whl)
-    "$venv/bin/python" -m pip install -q --disable-pip-version-check --force-reinstall --no-deps "$wheel"
-    say "$(basename "$wheel"): $(wc -c < "$wheel") bytes"
+    wheel=$(ls "$out"/quadturn-*.whl)
+    local report
+    report=$("$venv/bin/auditwheel" show "$wheel" | tr '\n' ' ')
+    if ! grep -q '"manylinux_2_17_' <<<"$report"; then
+        say "$wheel is not manylinux2014 (manylinux_2_17): $report"
+        exit 1
+    fi
+    say "$(basename "$wheel"): $(wc -c < "$wheel") bytes, manylinux_2_17 (auditwheel)"
+}
+
+# The Python package (python/): the portable wheel (build_wheel) installed in a venv under
+# target/ with pytest, numpy, pandas and mypy from PyPI, then its tests, which compare it with
+# target/release/quadturn bit for bit.
+test_python() {
+    build_wheel target/wheels
+    local venv=target/python-venv
+    [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check pytest numpy pandas mypy
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/quadturn-*.whl
     "$venv/bin/python" -m pytest -q python/tests
 }
 
@@ -96,7 +115,8 @@ build_web() {
     need_wasm_target
     need_wasm_bindgen
     cargo build --profile wasm --lib --target wasm32-unknown-unknown
-    rm -rf dist
+    # Everything but the wheels (./build.sh wheel), which this does not build.
+    if [ -d dist ]; then find dist -mindepth 1 -maxdepth 1 ! -name wheels -exec rm -rf {} +; fi
     mkdir -p dist/pkg
     cp -R www/index.html www/style.css www/play-area.css www/js dist/
     # The element, its declarations and styles, and a companion page that uses it.
@@ -112,15 +132,18 @@ build_web() {
     cp www/package/views.js www/package/views.d.ts dist/pkg/
     sed "s/@VERSION@/$(crate_version)/" www/package/package.json > dist/pkg/package.json
     cp docs/API.md dist/pkg/README.md
+    # Declarations for Node-only projects too, the free() guard, and <quadturn-sim> as
+    # quadturn/element (www/package/finish.mjs says how).
+    node www/package/finish.mjs dist
     say "dist/ is ready ($(wc -c < dist/pkg/quadturn_bg.wasm) bytes of wasm)"
 }
 
-# The JS package's tests: tsc from npm (tests/types, its lockfile), the tarball installed with
-# npm into a scratch folder and imported under Node, the declarations against what the wasm
-# returns, and the typed example.
+# The JS package's tests: tsc and playwright-core from npm (tests/types, its lockfile), the
+# tarball installed with npm into a scratch folder and imported under Node (its element in
+# Chromium), the declarations against what the wasm returns, and the typed example.
 need_typescript() {
-    if [ ! -x tests/types/node_modules/.bin/tsc ]; then
-        say "installing TypeScript (tests/types, from its lockfile)"
+    if [ ! -x tests/types/node_modules/.bin/tsc ] || [ ! -d tests/types/node_modules/playwright-core ]; then
+        say "installing TypeScript and playwright-core (tests/types, from its lockfile)"
         (cd tests/types && npm ci --no-audit --no-fund --silent)
     fi
 }
@@ -151,12 +174,15 @@ case "${1:-build}" in
         need_wasm_pack
         need_wasm_bindgen
         wasm-pack test --node --release
+        need_chromium
         need_typescript
         QUADTURN_DIST="$PWD/dist" node --test tests/types/
-        need_chromium
         mkdir -p test-artifacts
         QUADTURN_DIST="$PWD/dist" node --test tests/e2e/
         say "all tests passed"
+        ;;
+    wheel)
+        build_wheel dist/wheels
         ;;
     bench)
         # Native first: it writes its median for the wasm run's ratio (benches/wasm_speed.mjs).
@@ -168,7 +194,7 @@ case "${1:-build}" in
         node benches/cli_speed.mjs target/release/quadturn
         ;;
     *)
-        echo "usage: ./build.sh [build|serve|test|bench]" >&2
+        echo "usage: ./build.sh [build|serve|test|bench|wheel]" >&2
         exit 2
         ;;
 esac

@@ -54,14 +54,14 @@ fn builds_steps_and_exposes_its_frame() {
 #[wasm_bindgen_test]
 fn steering_while_running_turns_the_model() {
     let mut sim = Simulation::new(num(&[("propulsion", 330.0), ("axial-shift", 1.0)])).unwrap();
-    sim.set_control("lateral-force", 150.0).unwrap();
+    sim.set_control("lateral-force", JsValue::from(150.0)).unwrap();
     for _ in 0..20 {
         sim.advance(1.0).unwrap();
     }
     let r = sim.readout().unwrap();
     assert!(get(&r, "curvature").as_f64().unwrap() > 0.05);
     assert_eq!(get(&r, "stage").as_string().unwrap(), "steering");
-    sim.set_control("lateral-force", -150.0).unwrap();
+    sim.set_control("lateral-force", JsValue::from(-150.0)).unwrap();
     for _ in 0..20 {
         sim.advance(1.0).unwrap();
     }
@@ -79,8 +79,8 @@ fn bad_input_is_an_error_naming_parameter_value_and_range() {
     assert!(e(Simulation::new(obj(&[("bending", JsValue::from_str("abc"))]))).contains("invalid bending = 'abc': valid range is a number in [-2, 2] rad"));
     assert!(e(Simulation::new(num(&[("lateral-shift", 1.0)]))).starts_with("invalid lateral-shift = 1"));
     let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
-    assert_eq!(message(sim.set_control("bending", 3.0).unwrap_err()), "invalid bending = 3: valid range is [-2, 2] rad");
-    assert!(message(sim.set_control("wobble", 1.0).unwrap_err()).starts_with("unknown control 'wobble'"));
+    assert_eq!(message(sim.set_control("bending", JsValue::from(3.0)).unwrap_err()), "invalid bending = 3: valid range is [-2, 2] rad");
+    assert!(message(sim.set_control("wobble", JsValue::from(1.0)).unwrap_err()).starts_with("unknown control 'wobble'"));
     assert_eq!(message(sim.advance(-1.0).unwrap_err()), "invalid seconds = -1: valid range is [0, 1] s");
     assert!(message(sim.advance(f64::NAN).unwrap_err()).contains("seconds = NaN"));
     assert!(message(check_control("axial-shift", 5.0).unwrap_err()).contains("axial-shift = 5"));
@@ -92,7 +92,7 @@ fn bad_input_is_an_error_naming_parameter_value_and_range() {
 #[wasm_bindgen_test]
 fn reset_starts_again_with_the_current_targets() {
     let mut sim = Simulation::new(num(&[("propulsion", 330.0)])).unwrap();
-    sim.set_control("bending", 0.2).unwrap();
+    sim.set_control("bending", JsValue::from(0.2)).unwrap();
     sim.advance(0.5).unwrap();
     sim.reset().unwrap();
     assert_eq!(sim.time(), 0.0);
@@ -217,7 +217,7 @@ fn a_fork_runs_on_from_the_same_state() {
     a.advance(1.0).unwrap();
     b.advance(1.0).unwrap();
     assert_eq!(frame(&mut a), frame(&mut b));
-    b.set_control("bending", 0.0).unwrap();
+    b.set_control("bending", JsValue::from(0.0)).unwrap();
     a.advance(1.0).unwrap();
     b.advance(1.0).unwrap();
     assert_ne!(frame(&mut a), frame(&mut b));
@@ -303,7 +303,7 @@ fn every_key_is_camel_case_and_controls_have_the_table_names() {
 #[wasm_bindgen_test]
 fn params_go_out_and_come_back_with_the_same_names() {
     let mut a = Simulation::new(num(&[("propulsion", 500.0), ("bending", 0.3), ("half-width", 1.2)])).unwrap();
-    a.set_control("lateral-shift", 0.2).unwrap();
+    a.set_control("lateral-shift", JsValue::from(0.2)).unwrap();
     let p = a.params().unwrap();
     let b = Simulation::new(p.clone()).unwrap();
     assert_eq!(
@@ -330,6 +330,16 @@ fn params_go_out_and_come_back_with_the_same_names() {
     let m = e(r#"{"variant": {"bendingFrame": "sideways"}}"#);
     assert!(m.starts_with("invalid parameters: unknown variant `sideways`"), "{m}");
     assert!(e(r#"{"lateral_force": 1}"#).starts_with("unknown parameter 'lateral_force': valid names are propulsion, bending, lateral-force"));
+}
+
+#[wasm_bindgen_test]
+fn set_control_takes_numbers_only_and_names_text_as_given() {
+    let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
+    assert_eq!(message(sim.set_control("bending", JsValue::from_str("0.3")).unwrap_err()), "invalid bending = '0.3': valid range is a number in [-2, 2] rad");
+    assert_eq!(message(sim.set_control("bending", JsValue::from_str("abc")).unwrap_err()), "invalid bending = 'abc': valid range is a number in [-2, 2] rad");
+    assert_eq!(message(sim.set_control("bending", JsValue::from_f64(f64::NAN)).unwrap_err()), "invalid bending = NaN: valid range is [-2, 2] rad");
+    assert_eq!(message(sim.set_control("bending", JsValue::TRUE).unwrap_err()), "invalid bending = true: valid range is a number in [-2, 2] rad");
+    sim.set_control("bending", JsValue::from(0.3)).unwrap();
 }
 
 #[wasm_bindgen_test]

@@ -35,7 +35,9 @@ import { SPEEDS } from './js/controls/url.js';
 
 export const TAG = 'quadturn-sim';
 const OPTIONS = ['controls', 'measures', 'speed', 'paused', 'projector'];
-const STYLES = ['play-area.css', 'quadturn-sim.css'].map((f) => new URL(f, import.meta.url).href);
+// Each as `new URL('literal', import.meta.url)`, the form bundlers (Vite, webpack, Parcel) see
+// and copy, so that the element imported from the package (`quadturn/element`) finds them.
+const STYLES = [new URL('./play-area.css', import.meta.url).href, new URL('./quadturn-sim.css', import.meta.url).href];
 
 /** The model, loaded once for every element (and shared with a page that loads it too). */
 const model = init().then((wasm) => {

@@ -9,7 +9,7 @@ use crate::model::interactive::Steering;
 use crate::model::limbs::Transition;
 use crate::model::metrics::{duty_ratios, recent};
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::CONTROL_PERIOD;
+use crate::model::protocol::{DutyFactors, CONTROL_PERIOD};
 use crate::steering::pilot::Pilot;
 use crate::steering::schedule::Runner;
 use glam::DVec2;
@@ -24,7 +24,8 @@ struct Readout {
     curvature: Option<f64>,
     radius: Option<f64>,
     stride_frequency: Option<f64>,
-    duty_factors: [Option<f64>; 4],
+    /// By limb, as `Outcome.dutyFactors` has them.
+    duty_factors: DutyFactors,
     duty_ratio_fore: Option<f64>,
     duty_ratio_hind: Option<f64>,
     stance_count: usize,
@@ -148,11 +149,16 @@ impl Simulation {
 
     /// Set one control's target by its table name (`bending`, `lateral-force`, ...), in the
     /// control's unit. The model moves to it at a bounded rate.
+    /// `value` must be a number: text such as `'0.3'` is refused, named as given, not coerced.
     #[wasm_bindgen(js_name = setControl)]
-    pub fn set_control(&mut self, #[wasm_bindgen(unchecked_param_type = "ControlName")] name: &str, value: f64) -> Result<(), JsError> {
+    pub fn set_control(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "ControlName")] name: &str,
+        #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
+    ) -> Result<(), JsError> {
         let spec = control_spec(name)?;
         let mut p = Params { controls: *self.steering.target(), ..self.params };
-        p.set(spec.id, value);
+        p.set(spec.id, number(&value, spec)?);
         p.controls.validate_against(&p.body).map_err(js_err)?;
         self.steering.set_target(p.controls);
         Ok(())
@@ -265,7 +271,7 @@ impl Simulation {
             curvature: curv,
             radius: curv.filter(|k| k.abs() > 1e-6).map(|k| 1.0 / k),
             stride_frequency: window.as_ref().map(|w| w.stride_frequency),
-            duty_factors: duty,
+            duty_factors: DutyFactors::from_array(duty),
             duty_ratio_fore: fore,
             duty_ratio_hind: hind,
             stance_count: self.sim.stance_count(),

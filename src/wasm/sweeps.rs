@@ -10,7 +10,7 @@ use crate::experiments::scaling;
 use crate::experiments::sweep::{csv_row, run_group, Cell, CellResult, Kind, SweepSpec, CSV_HEADER};
 use crate::experiments::sweep_file::{self, Identity};
 use crate::model::params::{Body, ParamError, Params};
-use crate::model::protocol::{self, Protocol};
+use crate::model::protocol::{self, PerLimb, Protocol};
 use crate::model::strategy::Strategy;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -131,8 +131,21 @@ pub fn panel_column(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] reque
     }
     let cells: Vec<Cell> = spec.cells()[col * n..(col + 1) * n].to_vec();
     let results = run_group(&spec.base, &cells).map_err(js_err)?;
-    let out: Vec<ColumnResult> = results.iter().map(|r| ColumnResult { result: r, row: csv_row(r) }).collect();
-    to_js(&out)
+    let out = js_sys::Array::new();
+    for r in &results {
+        let v = to_js(&ColumnResult { result: r, row: csv_row(r) })?;
+        // Per-limb values by limb, as `Outcome` and `Readout` have them (the sweep files keep
+        // the CLI's arrays).
+        for (key, value) in [
+            ("dutyFactors", to_js(&PerLimb::from_array(r.duty_factors))?),
+            ("strideFrequencies", to_js(&PerLimb::from_array(r.stride_frequencies))?),
+            ("strides", to_js(&PerLimb::from_array(r.strides))?),
+        ] {
+            js_sys::Reflect::set(&v, &JsValue::from_str(key), &value).map_err(|_| js_err("cannot build a cell's result"))?;
+        }
+        out.push(&v);
+    }
+    Ok(out.into())
 }
 
 /// The CSV file of a panel's computed cells, byte for byte what `quadturn sweep` writes for the

@@ -129,9 +129,6 @@ export interface FailureReadout extends Failure {
   text: string;
 }
 
-/** Duty factors (stance time over stride time) of LF, RF, LH, RH; null when not measured. */
-export type DutyFactorList = [number | null, number | null, number | null, number | null];
-
 /** Live measures over the last strides, a few times a second (`Simulation.readout()`). */
 export interface Readout {
   /** Simulated time (s). */
@@ -144,7 +141,8 @@ export interface Readout {
   radius: number | null;
   /** Reference-forelimb strides per second (Hz). */
   strideFrequency: number | null;
-  dutyFactors: DutyFactorList;
+  /** Duty factors (stance time over stride time) by limb, as `Outcome.dutyFactors`. */
+  dutyFactors: DutyFactors;
   /** Inner over outer forelimb duty factor. */
   dutyRatioFore: number | null;
   /** Inner over outer hindlimb duty factor. */
@@ -500,6 +498,11 @@ export interface SweepIdentity {
   shard: string;
   cells: number;
   rows: number;
+  /** FNV-1a hash of the rows as CSV lines (16 hex digits); absent before they are computed. */
+  digest?: string;
+  /** The sweep's definition in words: `kind=... propulsion=A:B:N intensity=... axial-shift=...`
+   * and `base=` for parameters off their defaults. */
+  grid: string;
 }
 
 /** A panel's plan (`panelPlan`). */
@@ -551,14 +554,15 @@ export interface CellResult {
   curvature: number | null;
   curvatureSpread: number | null;
   strideFrequency: number | null;
-  /** Strides per second of LF, RF, LH, RH (Hz). */
-  strideFrequencies: [number | null, number | null, number | null, number | null];
-  /** Complete strides of LF, RF, LH, RH in the measured window. */
-  strides: [number, number, number, number];
+  /** Each limb's strides per second (Hz), as `Outcome.strideFrequencies`. */
+  strideFrequencies: PerLimb<number | null>;
+  /** Each limb's complete strides in the measured window. */
+  strides: PerLimb<number>;
   gaitLocked: boolean;
   /** A steady turn, see `Outcome.steady`. */
   steady: boolean;
-  dutyFactors: DutyFactorList;
+  /** Duty factors by limb, as `Outcome.dutyFactors`. */
+  dutyFactors: DutyFactors;
   dutyRatioFore: number | null;
   dutyRatioHind: number | null;
   /** The cell's row of `quadturn sweep`'s CSV. */

@@ -362,7 +362,7 @@ test('9. figures view: a small grid completes, the heatmap is drawn, exports pro
     const csv = await downloadOf(page, '#fig-csv');
     assert.equal(csv.name, 'quadturn-sweep.csv');
     const file = sweepCsv(csv.bytes.toString('utf8'));
-    assert.match(file.identity, /^# quadturn-sweep version=\S+ spec=[0-9a-f]{16} shard=1\/1 cells=100 rows=100$/);
+    assert.match(file.identity, /^# quadturn-sweep version=\S+ spec=[0-9a-f]{16} shard=1\/1 cells=100 rows=100 digest=[0-9a-f]{16} kind=lateral-force propulsion=\S+ intensity=\S+ axial-shift=1$/);
     assert.equal(file.rows.length, 100, `${file.rows.length} data rows`);
     assert.ok(file.fields.every((n) => n === file.header.split(',').length), 'every row has every column');
     const stable = file.rows.filter((r) => r.stable === 'true').length;

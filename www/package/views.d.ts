@@ -1,7 +1,7 @@
 // Zero-copy views of a Simulation's state over wasm memory (views.js says when a view goes
 // stale and how StateViews keeps them safe).
 
-import type { FrameLayout, Simulation } from './quadturn.js';
+import type { FrameLayout, Simulation, WasmMemory } from './quadturn.js';
 
 /** The COM trace ring and its configuration tags. */
 export interface TraceView {
@@ -19,8 +19,9 @@ export interface TraceView {
 /** Views of one simulation's frame buffer and trace, re-created when memory grows or the
  * simulation's buffers move; read each right after asking for it. */
 export class StateViews {
-  constructor(memory: WebAssembly.Memory, layout: FrameLayout);
-  readonly memory: WebAssembly.Memory;
+  /** @param memory the module's memory (`(await init()).memory`, a `WebAssembly.Memory`) */
+  constructor(memory: WasmMemory, layout: FrameLayout);
+  readonly memory: WasmMemory;
   readonly layout: FrameLayout;
   /** The frame buffer, refreshed now: read values at `layout` offsets. */
   frame(sim: Simulation): Float64Array;

@@ -59,7 +59,7 @@ export class Measures {
     }
     this.set('out-radius', radius);
     this.set('out-stride', fmt(r.strideFrequency, 2, 'Hz'));
-    ['lf', 'rf', 'lh', 'rh'].forEach((limb, i) => this.set(`out-duty-${limb}`, fmt(r.dutyFactors[i], 2, '')));
+    ['LF', 'RF', 'LH', 'RH'].forEach((limb) => this.set(`out-duty-${limb.toLowerCase()}`, fmt(r.dutyFactors[limb], 2, '')));
     this.set('out-ratio-fore', fmt(r.dutyRatioFore, 2, ''));
     this.set('out-ratio-hind', fmt(r.dutyRatioHind, 2, ''));
   }
