@@ -9,6 +9,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyString};
 use quadturn::model::params::{spec_by_name, Group, ParamError, ParamId, Params, TABLE};
+use quadturn::output::{did_you_mean, shortened};
 use std::fmt::Display;
 
 /// Python's spelling of a table name: `lateral-force` -> `lateral_force`.
@@ -21,12 +22,13 @@ pub fn value_error(message: impl Display) -> PyErr {
     PyValueError::new_err(message.to_string())
 }
 
-/// A value as given: text in quotes as typed, anything else as `str()` shows it.
+/// A value as given: text in quotes as typed, anything else as `str()` shows it; shortened
+/// when long (`output::shortened`), so that a long list does not flood the message.
 pub fn given_text(obj: &Bound<'_, PyAny>) -> String {
     if let Ok(s) = obj.cast::<PyString>() {
-        return format!("'{}'", s.to_string_lossy());
+        return format!("'{}'", shortened(&s.to_string_lossy()));
     }
-    obj.str().map_or_else(|_| "<unprintable>".to_string(), |s| s.to_string_lossy().into_owned())
+    obj.str().map_or_else(|_| "<unprintable>".to_string(), |s| shortened(&s.to_string_lossy()))
 }
 
 /// `invalid NAME = VALUE: valid range is RANGE` with VALUE exactly as `given_text` shows it.
@@ -149,7 +151,12 @@ pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResu
             let what = match (accept, spec_by_name(&key).is_some() || readings::is_reading(&key)) {
                 (Accept::AllButControls, true) => format!("'{key}' is a control, set by the sweep itself"),
                 (Accept::ControlsOnly, true) => format!("'{key}' is not a control: the body, dt and the readings are fixed when a Simulation is made"),
-                _ => format!("unknown parameter '{key}'"),
+                _ => {
+                    let names = accepted_names(accept);
+                    let candidates: Vec<&str> = names.iter().map(String::as_str).collect();
+                    let near = did_you_mean(&py_name(&key), &candidates).map_or(String::new(), |c| format!(" (did you mean {c}?)"));
+                    format!("unknown parameter '{}'{near}", shortened(&key))
+                }
             };
             return Err(value_error(format!("{what}: valid names are {}", accepted_names(accept).join(", "))));
         }

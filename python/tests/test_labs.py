@@ -81,6 +81,13 @@ def test_shards_run_on_a_process_pool_and_come_back_merged(whole):
         quadturn.sweep(**GRID, shards=2)
 
 
+def test_the_shards_example_runs():
+    example = pathlib.Path(__file__).resolve().parents[2] / "examples" / "python" / "shards.py"
+    out = subprocess.run([sys.executable, str(example), "--grid", "3", "--shards", "2"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("process pool: 9 cells in 2 shards, ")
+
+
 def test_shards_run_on_a_dask_cluster_when_dask_is_installed(whole):
     distributed = pytest.importorskip("distributed")
     with distributed.Client(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as client:

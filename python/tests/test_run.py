@@ -131,6 +131,14 @@ def test_unknown_names_list_the_valid_ones():
         quadturn.run(propulsion=330, lateral=1)
 
 
+def test_a_near_miss_is_named_and_a_long_value_shortened():
+    with pytest.raises(ValueError, match=r"^unknown parameter 'lateral_forc' \(did you mean lateral_force\?\): valid names are propulsion,"):
+        quadturn.run(propulsion=330, lateral_forc=100)
+    with pytest.raises(ValueError) as e:
+        quadturn.run(propulsion="x" * 5000)
+    assert str(e.value) == f"invalid propulsion = '{'x' * 24}...xxxxxxxx (5000 characters)': valid range is a number in [10, 2000] dyn"
+
+
 def test_the_package_docstring_example_holds():
     failures, tried = doctest.testmod(quadturn, verbose=False)
     assert tried >= 2 and failures == 0

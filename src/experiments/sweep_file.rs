@@ -5,7 +5,7 @@
 //! CSV: an identity comment line, the header (`sweep::CSV_HEADER`), one row per cell:
 //!
 //! ```text
-//! # quadturn-sweep version=0.1.0 spec=5e6fed0154bdd88b shard=2/8 cells=1600 rows=200 digest=8c0e6c2d1f3a9b47 kind=lateral-force propulsion=34:1350:40 intensity=0:500:40 axial-shift=1
+//! # quadturn-sweep version=0.1.0 spec=5e6fed0154bdd88b shard=2/8 cells=1600 rows=200 digest=8f4fc6930412ec30 kind=lateral-force propulsion=34:1350:40 intensity=0:500:40 axial-shift=1
 //! cell,propulsion,bending,...
 //! ```
 //!
