@@ -1,8 +1,12 @@
 //! The `run` command: one run of the paper's protocol, as a readable summary or JSON.
 
-use super::args::{apply_model_option, model_option, model_option_names, parse_number, scan, Arg, UsageError};
+use super::args::{
+    apply_model_option, apply_stride_option, as_typed, model_option, model_option_names, out_of_range, parse_number, scan, stride_option, Arg, UsageError,
+    STRIDE_OPTIONS,
+};
+use crate::model::metrics::{unsteady_reasons, Steadiness};
 use crate::model::params::{spec, spec_by_name, Group, ParamId, Params, TABLE};
-use crate::model::protocol::{self, Outcome, Protocol};
+use crate::model::protocol::{self, Outcome, Protocol, Strides};
 use std::fmt::Write as _;
 
 #[derive(Debug, PartialEq)]
@@ -10,6 +14,8 @@ pub struct RunArgs {
     pub params: Params,
     /// Total simulated time (s); None for the protocol's default.
     pub duration: Option<f64>,
+    /// The protocol's phases in strides (`--warmup-strides` ...).
+    pub strides: Strides,
     pub json: bool,
 }
 
@@ -19,14 +25,15 @@ pub fn parse_run(args: &[String]) -> Result<RunArgs, UsageError> {
     let known = |name: &str| match name {
         "json" => Some(Arg::Flag),
         "duration" => Some(Arg::Value(DURATION_RANGE.into())),
-        _ => spec_by_name(name).filter(|p| p.name == name).map(|p| Arg::Value(p.range_text())).or_else(|| model_option(name)),
+        _ => spec_by_name(name).filter(|p| p.name == name).map(|p| Arg::Value(p.range_text())).or_else(|| stride_option(name)).or_else(|| model_option(name)),
     };
     let mut names: Vec<String> = TABLE.iter().filter(|p| p.group == Group::Controls).map(|p| format!("--{}", p.name)).collect();
     names.extend(["--duration".to_string(), "--json".to_string()]);
+    names.extend(STRIDE_OPTIONS.iter().map(|n| format!("--{n}")));
     names.extend(model_option_names());
     let (pairs, _) = scan(args, &known, &names, false)?;
     let mut params = Params::default();
-    let (mut duration, mut json) = (None, false);
+    let (mut duration, mut json, mut strides) = (None, false, Strides::default());
     for (name, value) in &pairs {
         let value = value.as_deref().unwrap_or("");
         match name.as_str() {
@@ -34,12 +41,14 @@ pub fn parse_run(args: &[String]) -> Result<RunArgs, UsageError> {
             "duration" => {
                 let d = parse_number("duration", value, DURATION_RANGE)?;
                 if !(d.is_finite() && d > 0.0 && d <= 1e5) {
-                    return Err(UsageError(format!("invalid duration = {d}: valid range is {DURATION_RANGE}")));
+                    return Err(out_of_range("duration", value, DURATION_RANGE));
                 }
                 duration = Some(d);
             }
             _ => {
-                apply_model_option(&mut params, name, value)?;
+                if !apply_stride_option(&mut strides, name, value)? {
+                    apply_model_option(&mut params, name, value)?;
+                }
             }
         }
     }
@@ -47,13 +56,13 @@ pub fn parse_run(args: &[String]) -> Result<RunArgs, UsageError> {
         let p = spec(ParamId::Propulsion);
         return Err(UsageError(format!("missing --propulsion: valid range is {}", p.range_text())));
     }
-    params.validate().map_err(|e| UsageError(e.to_string()))?;
-    Ok(RunArgs { params, duration, json })
+    params.validate().map_err(|e| as_typed(e, &pairs))?;
+    Ok(RunArgs { params, duration, json, strides })
 }
 
 /// Run the protocol for parsed arguments.
 pub fn run(args: &RunArgs) -> Result<Outcome, UsageError> {
-    let default = Protocol::for_params(&args.params);
+    let default = Protocol::in_strides(&args.params, &args.strides);
     let protocol = match args.duration {
         Some(d) => default.scaled_to(d).map_err(|e| UsageError(e.to_string()))?,
         None => default,
@@ -91,7 +100,20 @@ pub fn summary(o: &Outcome) -> String {
             let _ = writeln!(s, "result: FELL during {}: {f}", stage.name());
         }
         _ => {
-            let _ = writeln!(s, "result: stable");
+            // The verdict of the figures' steady-turn rule (metrics::steady_curvature).
+            let walk = if o.params.controls.is_straight() { "walk" } else { "turn" };
+            if o.steady {
+                let _ = writeln!(s, "result: stable, a steady {walk}");
+            } else {
+                let why = unsteady_reasons(Steadiness {
+                    stable: o.stable,
+                    gait_locked: o.gait_locked,
+                    straight_baseline: o.straight_baseline,
+                    curvature: o.curvature,
+                    spread: o.curvature_spread,
+                });
+                let _ = writeln!(s, "result: stable, but not a steady {walk}: {}", why.join("; "));
+            }
         }
     }
     let _ = writeln!(s, "  straight-walking speed  {} cm/s", num(o.straight_speed, 3));

@@ -9,7 +9,7 @@
 use crate::experiments::memo;
 use crate::model::dynamics::FailureReason;
 use crate::model::params::{Controls, ParamError, Params};
-use crate::model::protocol::{Outcome, Protocol, Strides};
+use crate::model::protocol::{self, Outcome, Protocol, Strides};
 pub use crate::model::strategy::Strategy;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -251,14 +251,22 @@ fn check_unit(name: &str, v: f64) -> Result<(), ParamError> {
 /// cells that share propulsion and axial shift share one warm-up and one straight baseline, and
 /// a cell run before is not run again.
 pub fn run_group(base: &Params, strides: &Strides, cells: &[Cell]) -> Result<Vec<CellResult>, ParamError> {
+    Ok(run_group_cancellable(base, strides, cells, protocol::NEVER)?.unwrap_or_default())
+}
+
+/// [`run_group`], asking `stop` before each cell (a few milliseconds of work): None when it
+/// said stop. A cut-short run never reaches the memo.
+pub fn run_group_cancellable(base: &Params, strides: &Strides, cells: &[Cell], stop: protocol::Stop) -> Result<Option<Vec<CellResult>>, ParamError> {
     strides.validate()?;
-    cells
-        .iter()
-        .map(|c| {
-            let p = Params { controls: c.controls, ..*base };
-            Ok(CellResult::new(*c, &memo::outcome(&p, &Protocol::in_strides(&p, strides))?))
-        })
-        .collect()
+    let mut out = Vec::with_capacity(cells.len());
+    for c in cells {
+        if stop() {
+            return Ok(None);
+        }
+        let p = Params { controls: c.controls, ..*base };
+        out.push(CellResult::new(*c, &memo::outcome(&p, &Protocol::in_strides(&p, strides))?));
+    }
+    Ok(Some(out))
 }
 
 /// Which cells belong to shard `k` of `n` (1-based): every n-th cell, so that each shard gets
@@ -271,6 +279,17 @@ pub fn in_shard(index: usize, shard: Option<(usize, usize)>) -> bool {
 /// `progress(done, total)` is called as cells finish.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run(spec: &SweepSpec, shard: Option<(usize, usize)>, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<CellResult>, ParamError> {
+    Ok(run_cancellable(spec, shard, progress, protocol::NEVER)?.unwrap_or_default())
+}
+
+/// [`run`], polling `stop` once per control tick of every cell: None when it said stop.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_cancellable(
+    spec: &SweepSpec,
+    shard: Option<(usize, usize)>,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    stop: protocol::Stop,
+) -> Result<Option<Vec<CellResult>>, ParamError> {
     use rayon::prelude::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
     spec.validate()?;
@@ -290,15 +309,15 @@ pub fn run(spec: &SweepSpec, shard: Option<(usize, usize)>, progress: &(dyn Fn(u
     // Split big groups so that both cores stay busy: each chunk does its own warm-up.
     let chunk = (total / (4 * rayon::current_num_threads().max(1))).clamp(4, 64);
     let chunks: Vec<&[Cell]> = groups.iter().flat_map(|g| g.chunks(chunk)).collect();
-    let results: Result<Vec<Vec<CellResult>>, ParamError> = chunks
+    let results: Result<Option<Vec<Vec<CellResult>>>, ParamError> = chunks
         .par_iter()
         .map(|g| {
-            let r = run_group(&spec.base, &spec.strides, g);
+            let r = run_group_cancellable(&spec.base, &spec.strides, g, stop);
             progress(done.fetch_add(g.len(), Ordering::Relaxed) + g.len(), total);
             r
         })
         .collect();
-    Ok(results?.into_iter().flatten().collect())
+    Ok(results?.map(|r| r.into_iter().flatten().collect()))
 }
 
 /// CSV columns, in order.

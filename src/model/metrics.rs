@@ -222,6 +222,30 @@ pub fn steady_curvature(run: Steadiness) -> Option<f64> {
     }
 }
 
+/// Why a stable run is not a steady turn by [`steady_curvature`], in words (empty when it is
+/// one, or when it fell: a fall is its own verdict).
+pub fn unsteady_reasons(run: Steadiness) -> Vec<String> {
+    let mut why = Vec::new();
+    if !run.stable {
+        return why;
+    }
+    if !run.gait_locked {
+        why.push("its limbs do not step 1:1 (the gait is not locked)".to_string());
+    }
+    if !run.straight_baseline {
+        why.push(format!("the straight walk at this propulsion and axial shift is not straight and locked (|curvature| above {STRAIGHT_TOLERANCE} 1/cm)"));
+    }
+    match (run.curvature, run.spread) {
+        (Some(k), Some(sd)) if sd > STEADY_RELATIVE * k.abs() + STEADY_ABSOLUTE => why.push(format!(
+            "its curvature wanders from stride to stride (spread {sd:.4} 1/cm, above {STEADY_RELATIVE} x |curvature| + {STEADY_ABSOLUTE} = {:.4})",
+            STEADY_RELATIVE * k.abs() + STEADY_ABSOLUTE
+        )),
+        (Some(_), Some(_)) => {}
+        _ => why.push("too few strides were measured".to_string()),
+    }
+    why
+}
+
 /// Inner over outer duty factor for fore- and hindlimbs. The inner side is the side of the
 /// turn (left for curvature >= 0).
 pub fn duty_ratios(duty: &[Option<f64>; 4], curvature: f64) -> (Option<f64>, Option<f64>) {
@@ -292,6 +316,17 @@ mod tests {
         assert!((f.unwrap() - 0.8 / 0.6).abs() < 1e-12 && (h.unwrap() - 0.5 / 0.7).abs() < 1e-12);
         let (f, h) = duty_ratios(&duty, -0.1);
         assert!((f.unwrap() - 0.6 / 0.8).abs() < 1e-12 && (h.unwrap() - 0.7 / 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_run_that_is_not_steady_says_why() {
+        let run = Steadiness { stable: true, gait_locked: true, straight_baseline: true, curvature: Some(0.1), spread: Some(0.02) };
+        assert!(unsteady_reasons(run).is_empty());
+        let why = unsteady_reasons(Steadiness { gait_locked: false, straight_baseline: false, spread: Some(0.03), ..run });
+        assert_eq!(why.len(), 3, "{why:?}");
+        assert!(why[0].contains("1:1") && why[1].contains("straight walk") && why[2].contains("spread 0.0300"), "{why:?}");
+        assert!(unsteady_reasons(Steadiness { stable: false, ..run }).is_empty());
+        assert_eq!(unsteady_reasons(Steadiness { curvature: None, spread: None, ..run }), vec!["too few strides were measured".to_string()]);
     }
 
     #[test]

@@ -339,6 +339,13 @@ impl Pruner {
     }
 }
 
+/// A check the protocol's loops poll once per control tick, from any thread: true stops the run
+/// where it is (a caller's interruption, such as Ctrl-C in Python).
+pub type Stop<'a> = &'a (dyn Fn() -> bool + Sync);
+
+/// The check of a run nobody stops.
+pub const NEVER: Stop<'static> = &|| false;
+
 /// Run the protocol at these parameters, keeping every footfall. With a turning asymmetry, the
 /// straight walk at the same propulsion and axial shift is finished from the same warm-up too:
 /// it is the baseline the turn is judged against (`Outcome::straight_baseline`); natively it
@@ -349,16 +356,26 @@ pub fn run(params: &Params, protocol: &Protocol) -> Result<Outcome, ParamError> 
 
 /// [`run`], keeping the footfalls `keep` names. The measures are the same either way.
 pub fn run_keeping(params: &Params, protocol: &Protocol, keep: Footfalls) -> Result<Outcome, ParamError> {
-    let warm = warm_up_keeping(params, protocol, keep)?;
+    run_until(params, protocol, keep, NEVER)
+}
+
+/// [`run`], polling `stop` once per control tick: None when it said stop (the run cut short).
+pub fn run_cancellable(params: &Params, protocol: &Protocol, stop: Stop) -> Result<Option<Outcome>, ParamError> {
+    let outcome = run_until(params, protocol, Footfalls::All, stop)?;
+    Ok((!stop()).then_some(outcome))
+}
+
+fn run_until(params: &Params, protocol: &Protocol, keep: Footfalls, stop: Stop) -> Result<Outcome, ParamError> {
+    let warm = warm_up_until(params, params.controls.turn_sign(), protocol, keep, stop)?;
     if params.controls.is_straight() {
-        return Ok(finish(warm, params, protocol, None, keep));
+        return Ok(outcome(simulate_until(warm, params, protocol, keep, stop), params, protocol, None));
     }
     let straight_params = straight(params);
     let mut straight_warm = warm.clone();
     Pruner { keep: Footfalls::Window, threshold: 0 }.prune(&mut straight_warm.sim, protocol);
     let (baseline, turn) = both(
-        || Baseline::of(&simulate(straight_warm, &straight_params, protocol, Footfalls::Window), params.controls.turn_sign(), protocol),
-        || simulate(warm, params, protocol, keep),
+        || Baseline::of(&simulate_until(straight_warm, &straight_params, protocol, Footfalls::Window, stop), params.controls.turn_sign(), protocol),
+        || simulate_until(warm, params, protocol, keep, stop),
     );
     Ok(outcome(turn, params, protocol, Some(baseline)))
 }
@@ -490,6 +507,10 @@ fn warm_up_keeping(params: &Params, protocol: &Protocol, keep: Footfalls) -> Res
 /// yet), from the starting stagger of a turn of sign `turn_sign` (< 0: the mirror image), keeping
 /// the footfalls `keep` names.
 pub fn warm_up_from(params: &Params, turn_sign: f64, protocol: &Protocol, keep: Footfalls) -> Result<WarmedUp, ParamError> {
+    warm_up_until(params, turn_sign, protocol, keep, NEVER)
+}
+
+fn warm_up_until(params: &Params, turn_sign: f64, protocol: &Protocol, keep: Footfalls, stop: Stop) -> Result<WarmedUp, ParamError> {
     params.validate()?;
     protocol.validate()?;
     let start = Params { controls: params.controls.with_asymmetry_gain(0.0), ..*params };
@@ -497,7 +518,7 @@ pub fn warm_up_from(params: &Params, turn_sign: f64, protocol: &Protocol, keep: 
     let mut k = 0;
     let tick = control_period(&params.body);
     let mut pruner = Pruner::new(keep);
-    while k < ticks(protocol, tick) && sim.failure().is_none() {
+    while k < ticks(protocol, tick) && sim.failure().is_none() && !stop() {
         let (t0, t1) = tick_span(k, protocol, tick);
         if protocol.gain(0.5 * (t0 + t1)) != 0.0 {
             break;
@@ -517,6 +538,10 @@ pub fn finish(warm: WarmedUp, params: &Params, protocol: &Protocol, baseline: Op
 
 /// The simulation through the rest of the protocol from a warm-up made for these parameters.
 pub fn simulate(warm: WarmedUp, params: &Params, protocol: &Protocol, keep: Footfalls) -> Simulation {
+    simulate_until(warm, params, protocol, keep, NEVER)
+}
+
+fn simulate_until(warm: WarmedUp, params: &Params, protocol: &Protocol, keep: Footfalls, stop: Stop) -> Simulation {
     let WarmedUp { mut sim, next_tick } = warm;
     let mut pruner = Pruner::new(keep);
     let full = params.controls;
@@ -525,7 +550,7 @@ pub fn simulate(warm: WarmedUp, params: &Params, protocol: &Protocol, keep: Foot
     // different steps see the same input and converge to the same answer.
     let tick = control_period(&params.body);
     for k in next_tick..ticks(protocol, tick) {
-        if sim.failure().is_some() {
+        if sim.failure().is_some() || stop() {
             break;
         }
         let (t0, t1) = tick_span(k, protocol, tick);

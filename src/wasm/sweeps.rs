@@ -10,7 +10,7 @@ use crate::experiments::scaling;
 use crate::experiments::sweep::{csv_row, run_group, Cell, CellResult, Kind, SweepSpec, CSV_HEADER};
 use crate::experiments::sweep_file::{self, Identity};
 use crate::model::params::{Body, ParamError, Params};
-use crate::model::protocol::{self, Protocol};
+use crate::model::protocol::{self, PerLimb, Protocol};
 use crate::model::strategy::Strategy;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -107,7 +107,7 @@ pub fn panel_plan(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request
         maxima: Strategy::ALL.iter().map(|s| (s.name(), s.max_for(&spec.base.body))).collect(),
         speed_per_dyn: speed_per_dyn(&spec.base.body),
         columns,
-        identity: Identity::new(&spec, None, cells.len()),
+        identity: Identity::planned(&spec, None),
         csv_header: CSV_HEADER,
     })
 }
@@ -131,8 +131,21 @@ pub fn panel_column(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] reque
     }
     let cells: Vec<Cell> = spec.cells()[col * n..(col + 1) * n].to_vec();
     let results = run_group(&spec.base, &spec.strides, &cells).map_err(js_err)?;
-    let out: Vec<ColumnResult> = results.iter().map(|r| ColumnResult { result: r, row: csv_row(r) }).collect();
-    to_js(&out)
+    let out = js_sys::Array::new();
+    for r in &results {
+        let v = to_js(&ColumnResult { result: r, row: csv_row(r) })?;
+        // Per-limb values by limb, as `Outcome` and `Readout` have them (the sweep files keep
+        // the CLI's arrays).
+        for (key, value) in [
+            ("dutyFactors", to_js(&PerLimb::from_array(r.duty_factors))?),
+            ("strideFrequencies", to_js(&PerLimb::from_array(r.stride_frequencies))?),
+            ("strides", to_js(&PerLimb::from_array(r.strides))?),
+        ] {
+            js_sys::Reflect::set(&v, &JsValue::from_str(key), &value).map_err(|_| js_err("cannot build a cell's result"))?;
+        }
+        out.push(&v);
+    }
+    Ok(out.into())
 }
 
 /// The CSV file of a panel's computed cells, byte for byte what `quadturn sweep` writes for the
@@ -152,7 +165,8 @@ pub fn panel_csv(#[wasm_bindgen(unchecked_param_type = "PanelRequest")] request:
     if let Some(w) = indexed.windows(2).find(|w| w[0].0 == w[1].0) {
         return Err(js_err(format!("invalid rows: cell {} given twice", w[0].0)));
     }
-    Ok(sweep_file::csv_file(&Identity::new(&spec, None, indexed.len()), indexed.into_iter().map(|(_, r)| r)))
+    let rows: Vec<String> = indexed.into_iter().map(|(_, r)| r).collect();
+    Ok(sweep_file::csv_file(&spec, None, &rows))
 }
 
 /// The heatmap colour of `x` as 0xRRGGBB: `sequential` (viridis, x in [0, 1]) or `diverging`
