@@ -86,13 +86,16 @@ fn bad_input_exits_2_with_one_line_naming_parameter_value_and_range() {
 fn help_lists_every_flag() {
     let (code, out, _) = quadturn(&["--help"]);
     assert_eq!(code, 0);
-    for flag in ["--propulsion", "--bending", "--lateral-force", "--lateral-shift", "--axial-shift", "--duration", "--json"] {
+    for flag in
+        ["--propulsion", "--bending", "--lateral-force", "--lateral-shift", "--axial-shift", "--duration", "--json", "--settle-strides", "--measure-strides"]
+    {
         assert!(out.contains(flag), "{flag}");
     }
     // The readings' defaults are the model's (the extension limit's once read "touchdown" here
     // after the default became hybrid).
     let line = |flag: &str| out.lines().find(|l| l.trim_start().starts_with(flag)).unwrap_or_default().to_string();
     assert!(line("--displacement-reference").ends_with("(default hybrid)"), "{}", line("--displacement-reference"));
-    assert!(line("--bending-frame").ends_with("(default segment)"));
+    let frame = quadturn::model::params::Variant::default().bending_frame;
+    assert!(line("--bending-frame").ends_with(&format!("(default {frame})")), "{}", line("--bending-frame"));
     assert!(line("--bending-com").ends_with("(default mass-centre)"));
 }

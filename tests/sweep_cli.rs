@@ -276,12 +276,13 @@ fn figures_writes_every_figure_with_its_data() {
         !std::fs::read_dir(dir.parent().unwrap()).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().starts_with(".figures.")),
         "nothing left beside it"
     );
-    // Every quoted maximum holds with the protocol doubled and refinement never lowers it.
+    // Every quoted maximum holds a ten times longer settle within 2% (confirm::HOLD_TOLERANCE)
+    // and refinement never lowers it.
     let maxima = csv_rows(&std::fs::read_to_string(dir.join("maxima.csv")).unwrap());
     for r in &maxima {
         let num = |k: &str| r[k].parse::<f64>().unwrap_or_else(|_| panic!("{k}: {r:?}"));
-        assert!((num("doubled_curvature") - num("curvature")).abs() <= 0.05 * num("curvature"), "{r:?}");
-        assert!((num("grid_doubled") - num("grid_curvature")).abs() <= 0.05 * num("grid_curvature"), "{r:?}");
+        assert!((num("settled_curvature") - num("curvature")).abs() <= 0.02 * num("curvature"), "{r:?}");
+        assert!((num("grid_settled") - num("grid_curvature")).abs() <= 0.02 * num("grid_curvature"), "{r:?}");
         assert!(num("curvature") >= num("grid_curvature") && num("curvature") > 0.0, "{r:?}");
     }
     // The antagonistic figure: both turn directions among its cells, every sign change

@@ -125,7 +125,7 @@ pub fn help() -> String {
     let defaults = serde_json::to_value(crate::model::params::Variant::default()).unwrap_or_default();
     for (name, values, doc) in VARIANT_FLAGS {
         let value = &defaults[name.replace('-', "_")];
-        let default = value.as_str().map_or_else(|| value.to_string(), |v| v.replace('_', "-"));
+        let default = value.as_str().map_or_else(|| value.as_f64().map_or_else(|| value.to_string(), |x| x.to_string()), |v| v.replace('_', "-"));
         let _ = writeln!(s, "  --{name:<24} {doc}: {} (default {default})", values.join(" | "));
     }
     s
