@@ -24,7 +24,7 @@ maxima = rows("maxima.csv")
 for r in maxima:
     held = f"a = {r['axial_shift_held']} cm" if r["axial_shift_held"] else "a free"
     print(f"{r['figure']} {r['subject']} {r['band_lo']}-{r['band_hi']} cm/s, {held}: {float(r['grid_curvature']):.3f} -> {float(r['curvature']):.3f} "
-          f"(doubled {float(r['doubled_curvature']):.3f}) at {float(r['speed']):.1f} cm/s, F0 {float(r['propulsion']):.0f}, bending {float(r['bending']):.3f}, "
+          f"(settle x10 {float(r['settled_curvature']):.3f}) at {float(r['speed']):.1f} cm/s, F0 {float(r['propulsion']):.0f}, bending {float(r['bending']):.3f}, "
           f"lateral force {float(r['lateral_force']):.0f}, lateral shift {float(r['lateral_shift']):.3f}, a {float(r['axial_shift']):.2f}; "
           f"fore/hind ratio {float(r['duty_ratio_fore']):.2f}/{float(r['duty_ratio_hind']):.2f}; {r['rounds']} rounds, converged {r['converged']}")
 best_single = {}

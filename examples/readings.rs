@@ -2,7 +2,7 @@
 //! reading of the ambiguous points that the Model section allows, judged against every
 //! statement `quadturn claims` checks, on the same grids.
 //!
-//!     cargo run --release --example readings [-- quick | N] [--only NAME,...]
+//!     cargo run --release --example readings [-- quick | N] [--only NAME;NAME...]
 //!
 //! `quick` runs the claims' small grids (seconds a reading), N the full grids with N
 //! propulsions (the default, 24, is `quadturn claims`'s own). It prints one Markdown table: a
@@ -38,6 +38,9 @@ fn readings() -> Vec<Reading> {
         Reading { name: "frame 0.5, COM apex", variant: v(0.5, Apex, Hybrid) },
         Reading { name: "frame 0.5, limit touchdown", variant: v(0.5, MassCentre, Touchdown) },
         Reading { name: "frame 0.5, limit nominal", variant: v(0.5, MassCentre, NominalTarget) },
+        Reading { name: "frame 0.25, limit touchdown", variant: v(0.25, MassCentre, Touchdown) },
+        Reading { name: "frame 0.25, limit nominal", variant: v(0.25, MassCentre, NominalTarget) },
+        Reading { name: "frame 0.25, COM apex", variant: v(0.25, Apex, Hybrid) },
         Reading { name: "frame 1, limit touchdown", variant: v(1.0, MassCentre, Touchdown) },
         Reading { name: "frame 1, limit nominal", variant: v(1.0, MassCentre, NominalTarget) },
     ]
@@ -61,19 +64,19 @@ fn main() {
             "quick" => grids = Grids::quick(),
             "--only" => {
                 i += 1;
-                only = args.get(i).map(|s| s.split(',').map(str::to_string).collect());
+                only = args.get(i).map(|s| s.split(';').filter(|n| !n.is_empty()).map(str::to_string).collect());
             }
             n => match n.parse::<usize>() {
                 Ok(n) if n >= 4 => grids = Grids::with(n),
                 _ => {
-                    eprintln!("readings: invalid argument '{n}': valid are quick, a number of propulsions >= 4, or --only NAME,...");
+                    eprintln!("readings: invalid argument '{n}': valid are quick, a number of propulsions >= 4, or --only NAME;NAME...");
                     std::process::exit(2);
                 }
             },
         }
         i += 1;
     }
-    let chosen: Vec<Reading> = readings().into_iter().filter(|r| only.as_ref().is_none_or(|o| o.iter().any(|n| r.name.contains(n.as_str())))).collect();
+    let chosen: Vec<Reading> = readings().into_iter().filter(|r| only.as_ref().is_none_or(|o| o.iter().any(|n| r.name == n))).collect();
     let mut reports: Vec<(&str, Report)> = Vec::new();
     for r in &chosen {
         let base = Params { variant: r.variant, ..Params::default() };

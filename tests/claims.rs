@@ -122,3 +122,42 @@ fn hindlimb_patterns_differ_by_strategy() {
     assert!(c.steady_curvature().is_some());
     assert!(c.duty_ratio_hind.unwrap() > c.duty_ratio_fore.unwrap(), "{:?} {:?}", c.duty_ratio_hind, c.duty_ratio_fore);
 }
+
+/// The statements the default reading meets on `quadturn claims --quick`'s grids (docs/MODEL.md,
+/// the scorecard's first column): a change that breaks one of them fails here, by its name.
+#[cfg(not(target_arch = "wasm32"))]
+const HOLD_ON_QUICK_GRIDS: [&str; 16] = [
+    "bending-low-speed",
+    "lateral-force-at-medium-speed",
+    "no-shift-no-sharp-turns",
+    "bending-needs-axial-shift",
+    "lateral-force-saturates-near-1cm",
+    "lateral-shift-peaks-near-0.4cm",
+    "bending-lateral-shift-range",
+    "lateral-force-lateral-shift-bridge",
+    "scale",
+    "forelimb-ratio",
+    "hindlimb-ratio-lateral-force",
+    "lateral-shift-swing-overlap",
+    "fore-hind-coordination",
+    "axial-shift-cadence",
+    "stride-control-widens",
+    "mirror-symmetry",
+];
+
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn the_papers_statements_hold_on_the_quick_grids() {
+    use quadturn::experiments::claims::{evaluate, Grids, Verdict};
+    let report = evaluate(&Params::default(), &Grids::quick(), &|_| {}).unwrap();
+    assert_eq!(report.claims.len(), 25, "{:?}", report.claims.iter().map(|c| c.id).collect::<Vec<_>>());
+    for id in HOLD_ON_QUICK_GRIDS {
+        let c = report.get(id).unwrap_or_else(|| panic!("no statement {id}"));
+        assert_eq!(c.verdict, Verdict::Holds, "{id}: {} (rule: {})", c.measured, c.rule);
+    }
+    // Every verdict comes with what was measured, and the table lists every statement.
+    assert!(report.claims.iter().all(|c| !c.measured.is_empty() && !c.paper.is_empty()));
+    let table = report.markdown();
+    assert!(report.claims.iter().all(|c| table.contains(&format!("`{}`", c.id))));
+    assert!(table.contains(&format!("25 statements: {} hold", report.count(Verdict::Holds))));
+}

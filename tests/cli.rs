@@ -99,3 +99,23 @@ fn help_lists_every_flag() {
     assert!(line("--bending-frame").ends_with(&format!("(default {frame})")), "{}", line("--bending-frame"));
     assert!(line("--bending-com").ends_with("(default mass-centre)"));
 }
+
+#[test]
+fn claims_writes_its_verdicts_as_json_and_markdown() {
+    let dir = std::env::temp_dir().join(format!("quadturn-claims-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (code, out, err) = quadturn(&["claims", "--quick", "--json", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let claims = v["claims"].as_array().unwrap();
+    assert_eq!(claims.len(), 25);
+    assert!(claims.iter().all(|c| ["holds", "partly", "fails"].contains(&c["verdict"].as_str().unwrap())));
+    let md = std::fs::read_to_string(dir.join("claims.md")).unwrap();
+    let on_disk: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("claims.json")).unwrap()).unwrap();
+    assert_eq!(on_disk["claims"], v["claims"]);
+    assert!(md.contains("| `ranking` ("), "{md}");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (code, _, err) = quadturn(&["claims", "--quick", "--grid", "8"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--quick and --grid exclude each other"), "{err}");
+}

@@ -452,7 +452,7 @@ fn the_readout_judges_the_gait_by_the_figures_rule_from_a_settled_start() {
     let s = sim.advance_stride();
     assert!(s > 0.5 && s < 2.0 && touchdowns(&sim, "LF") == n + 1, "{s} s");
     // A control that moves: settling again, and no curvature until judged.
-    sim.set_control("bending", 0.3).unwrap();
+    sim.set_control("bending", JsValue::from(0.3)).unwrap();
     sim.advance(1.0).unwrap();
     let r = sim.readout().unwrap();
     assert_eq!((text(&r, "state"), get(&r, "curvature").is_null()), ("settling".into(), true));

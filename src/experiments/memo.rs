@@ -1,7 +1,7 @@
 //! Protocol runs done once per process. Sweeps, confirmations, refinements and figures ask for
 //! the same work again and again: a column's warm-up in every chunk of it, its straight baseline
-//! in every doubled check, every refinement round and every figure; the cells a refinement's
-//! local grid shares with the last one; the doubled run of a cell that both an envelope and a
+//! in every long-settle check, every refinement round and every figure; the cells a refinement's
+//! local grid shares with the last one; the long-settle run of a cell that both an envelope and a
 //! maximum check. Each is computed once and kept here, keyed by every bit of its parameters and
 //! protocol, so that a result is bit for bit what `protocol::run` gives (tested below and in
 //! `sweep::tests`).

@@ -85,8 +85,9 @@ export interface Body {
 export interface Variant {
   displacementReference: 'touchdown' | 'nominal_target' | 'hybrid';
   /** Share of its segment's turn by which a limb's propulsion is turned under bending: 1 the
-   * segment's frame, 0 the body's (given as input, also 'segment' or 'body'). */
-  bendingFrame: number;
+   * segment's frame, 0 the body's; as input also 'segment' (1) or 'body' (0). Outputs give
+   * the number. */
+  bendingFrame: number | 'segment' | 'body';
   bendingCom: 'mass_centre' | 'apex';
 }
 

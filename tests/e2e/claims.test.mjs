@@ -182,7 +182,7 @@ test('T5. the figures\' shared colour scale holds every steady turn of the regen
   const { SHARED_SCALE } = await load('js/figures/heatmap.js');
   const file = path.join(ROOT, 'docs/figures/maxima.csv');
   const [header, ...rows] = fs.readFileSync(file, 'utf8').trim().split('\n').map((l) => l.split(','));
-  const cols = ['grid_curvature', 'grid_doubled', 'curvature', 'doubled_curvature'].map((c) => header.indexOf(c));
+  const cols = ['grid_curvature', 'grid_settled', 'curvature', 'settled_curvature'].map((c) => header.indexOf(c));
   const top = Math.max(...rows.flatMap((r) => cols.map((i) => Math.abs(Number(r[i]))).filter(Number.isFinite)));
   const scale = SHARED_SCALE / Q.parameterTable().find((r) => r.name === 'length').default;
   assert.ok(top <= scale, `the sharpest steady turn of docs/figures/maxima.csv, ${top} /cm, is beyond the shared scale's ${scale} /cm (heatmap.js SHARED_SCALE)`);

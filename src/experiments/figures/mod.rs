@@ -64,7 +64,7 @@ fn run(spec: &SweepSpec, label: &str) -> Res<Vec<CellResult>> {
 }
 
 /// Largest steady left-turn curvature per speed bin (measured speed), as (bin centre, value):
-/// in each bin the best cell that holds with every protocol phase doubled
+/// in each bin the best cell that holds a ten times longer settle
 /// (`confirm::envelope`).
 pub fn envelope<'a>(cells: impl Iterator<Item = &'a CellResult>) -> Res<Curve> {
     let cells: Vec<&CellResult> = cells.collect();
@@ -152,8 +152,8 @@ fn maximum(figure: &'static str, subject: String, spec: &SweepSpec, cells: &[Cel
 /// The confirmed maxima as a Markdown table, for the figures' index.
 fn maxima_summary(maxima: &[Maximum]) -> String {
     let mut s = String::from(
-        "Each maximum below is the best cell of its sweep (in the band, at the axial shift if one is given) that is a steady turn again with every protocol phase doubled (curvature within 5%), \
-         refined by local grids 3x finer around it until it moved less than 5% (docs/REPRODUCTION.md).\n\n\
+        "Each maximum below is the best cell of its sweep (in the band, at the axial shift if one is given) that is a steady turn again with a ten times longer settle (curvature within 2%), \
+         refined by a local grid 3x finer around it, then by stencils of +-7% on every axis until no neighbour that holds is 2% higher (docs/REPRODUCTION.md).\n\n\
          | figure | strategy or pair | band (cm/s) | axial shift | grid maximum (1/cm) | confirmed maximum (1/cm) | at |\n| --- | --- | --- | --- | --- | --- | --- |\n",
     );
     for x in maxima {
@@ -416,7 +416,7 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     let y6 = (y6 * 1.1 * 20.0).ceil() / 20.0;
     let cap6 = format!(
         "Largest steady left-turn curvature in {BIN} cm/s bins of measured speed, per axial shift; {half} propulsions x {half} intensities (0 to the paper's maximum) x {} axial shifts per strategy.\n\
-         Each point is the best cell of its bin that is steady again with every protocol phase doubled; triangles: the strategy's maximum in its own speed band at each axial shift, confirmed and refined.",
+         Each point is the best cell of its bin that is steady again with a ten times longer settle; triangles: the strategy's maximum in its own speed band at each axial shift, confirmed and refined.",
         AXIAL_SHIFTS.len()
     );
     figure(&svg("fig6.svg"), 560, "Fig. 6 (regenerated): axial shift and the largest curvature", &cap6, (1, 3), &mut |i, area| {
@@ -447,8 +447,8 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
         .collect();
     let rows8: Vec<(String, String, Curve)> = series8.iter().map(|l| (l.name.clone(), "best axial shift".to_string(), l.points.clone())).collect();
     write("fig8.csv", &envelope_csv(&rows8, "strategy,axial_shift"))?;
-    let cap8 = "Largest steady left-turn curvature per speed bin for each strategy, over every axial shift of Fig. 6 (the best one at each speed); every point steady again with the protocol doubled.\n\
-                Triangles: each strategy's maximum in each speed band (0-5, 5-15, 15-40 cm/s), confirmed and refined on grids 3x finer, the axial shift free.".to_string();
+    let cap8 = "Largest steady left-turn curvature per speed bin for each strategy, over every axial shift of Fig. 6 (the best one at each speed); every point steady again with a ten times longer settle.\n\
+                Triangles: each strategy's maximum in each speed band (0-5, 5-15, 15-40 cm/s), confirmed by a ten times longer settle and refined to a local maximum, the axial shift free.".to_string();
     figure(&svg("fig8.svg"), 620, "Fig. 8 (regenerated): no strategy is best at every speed", &cap8, (1, 1), &mut |_, area| {
         let w = area.dim_in_pixel().0 as i32;
         let inner = area.margin(0, 0, (w - 900) / 2, (w - 900) / 2);
@@ -461,7 +461,9 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     let tf = Instant::now();
     let weights: Vec<f64> = (0..=10).map(|i| i as f64 / 10.0).collect();
     let t_values = linspace(0.0, 1.0, (grid / 4).max(4) + 1);
-    let pair_axial = [0.4, 1.0];
+    // Fig. 6's axial shifts from 0.4 cm (below it no pair turns sharply at low speed), and 1.8
+    // cm, where the bending + lateral force envelope still rose at 1.5 (issue 21).
+    let pair_axial = [0.4, 0.6, 0.8, 1.0, 1.2, 1.5, 1.8];
     let mut fig9 = Vec::new();
     let mut raw9 = String::from("pair,");
     raw9.push_str(sweep::CSV_HEADER);
@@ -533,8 +535,9 @@ pub fn generate(out: &Path, grid: usize) -> Res<String> {
     let y9 = (y9 * 1.1 * 20.0).ceil() / 20.0;
     let cap9 = format!(
         "Largest steady curvature per speed bin for each relative weight s (first strategy t s Max1, second t (1 - s) Max2; maxima 2 rad, 500 dyn, 0.99 cm), over t ({} values),\n\
-         {half} propulsions and axial shifts 0.4 and 1 cm; black: upper envelope; triangles: its peak and its best mixture (0 < s < 1), confirmed and refined. s = 1 is the first strategy alone, s = 0 the second.",
-        t_values.len()
+         {half} propulsions and axial shifts {}; black: upper envelope; triangles: its peak and its best mixture (0 < s < 1), confirmed and refined. s = 1 is the first strategy alone, s = 0 the second.",
+        t_values.len(),
+        pair_axial.iter().map(|a| a.to_string()).collect::<Vec<_>>().join(", ") + " cm"
     );
     figure(&svg("fig9.svg"), 560, "Fig. 9 (regenerated): combining two strategies", &cap9, (1, 3), &mut |i, area| {
         let (p, q) = PAIRS[i];
