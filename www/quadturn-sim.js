@@ -12,7 +12,9 @@
 // sliders shown (a comma list of control names; all five when absent, none when empty);
 // `measures`, the measures shown under the view (speed, curvature, radius; all when absent);
 // `speed`, the simulation speed (0.1, 0.25, 0.5, 1, 2, 4); `paused`; `projector`, the large,
-// dark projector palette. A value that is not valid is never clamped or thrown: the element
+// dark projector palette; `locale`, the language of its words and numbers (en, es, de, fr,
+// zh-CN; when absent, the page's lang, then the browser's languages; a change rebuilds the
+// element). A value that is not valid is never clamped or thrown: the element
 // says so on its view, warns on the console (the attribute, its value, the valid range) and
 // fires `quadturn-invalid`, and keeps the value it had (the default at the start).
 //
@@ -32,10 +34,12 @@ import init, { Simulation, controlTable, parameterTable, frameLayout, parseContr
 import { PlayArea, MEASURES } from './js/play/play-area.js';
 import { startControls } from './js/controls/defaults.js';
 import { SPEEDS } from './js/controls/url.js';
-import { rangesInWords } from './js/controls/labels.js';
+import { errorWords } from './js/controls/labels.js';
+import { loadI18n, negotiate } from './js/i18n/i18n.js';
+import { LOCALES, SOURCE } from './js/i18n/locales.js';
 
 export const TAG = 'quadturn-sim';
-const OPTIONS = ['controls', 'measures', 'speed', 'paused', 'projector'];
+const OPTIONS = ['controls', 'measures', 'speed', 'paused', 'projector', 'locale'];
 const STYLES = ['play-area.css', 'quadturn-sim.css'].map((f) => new URL(f, import.meta.url).href);
 
 /** The model, loaded once for every element (and shared with a page that loads it too). */
@@ -80,12 +84,13 @@ export class QuadturnSim extends HTMLElement {
   #settle;
   #readout = null;
   #invalid = new Map(); // attribute -> message, while its value is not valid
+  #i18n = null; // the element's words (js/i18n), once its locale is known
 
   constructor() {
     super();
     const shadow = this.attachShadow({ mode: 'open' });
     this.#links = STYLES.map((href) => Object.assign(document.createElement('link'), { rel: 'stylesheet', href }));
-    this.#message = Object.assign(document.createElement('p'), { className: 'qt-message', textContent: 'Loading the model…' });
+    this.#message = Object.assign(document.createElement('p'), { className: 'qt-message', textContent: '…' });
     this.#message.setAttribute('role', 'status');
     this.#root = document.createElement('div');
     this.#root.setAttribute('role', 'group');
@@ -141,13 +146,38 @@ export class QuadturnSim extends HTMLElement {
     });
   }
 
+  /** The element's locale: its `locale` attribute (reported when no shipped locale serves
+   * it), then its page's lang, then the browser's languages, then English. */
+  #locale() {
+    const own = this.getAttribute('locale');
+    if (own !== null) {
+      const code = negotiate([own.trim()]);
+      if (code) {
+        this.#invalid.delete('locale');
+        return code;
+      }
+      this.#report('locale', own, `invalid locale = '${own}': valid range is one of ${LOCALES.map((l) => l.code).join(', ')}`);
+    } else {
+      this.#invalid.delete('locale');
+    }
+    const lang = this.closest('[lang]')?.getAttribute('lang') ?? '';
+    return negotiate([lang, ...(navigator.languages ?? [navigator.language])]) ?? SOURCE;
+  }
+
   async #start() {
     const run = ++this.#run;
+    this.#i18n = await loadI18n(this.#locale());
+    if (run !== this.#run) return;
+    const i18n = this.#i18n;
+    this.#root.lang = i18n.locale;
+    this.#root.dir = i18n.dir;
+    this.#message.lang = i18n.locale;
+    this.#message.textContent = i18n.t('app.loading');
     const m = await model;
     await Promise.all(this.#links.map(loaded));
     if (!this.isConnected || run !== this.#run) return;
     this.#model = m;
-    this.#root.setAttribute('aria-label', this.getAttribute('aria-label') ?? 'quadturn: a model mouse walking and turning');
+    this.#root.setAttribute('aria-label', this.getAttribute('aria-label') ?? i18n.t('element.label'));
     const start = { ...m.defaults };
     for (const name of m.names) {
       const v = this.#control(name, this.getAttribute(name));
@@ -164,6 +194,7 @@ export class QuadturnSim extends HTMLElement {
       start,
       shown,
       compact: true,
+      i18n,
       hooks: {
         readout: (r) => {
           this.#readout = r;
@@ -178,10 +209,10 @@ export class QuadturnSim extends HTMLElement {
   }
 
   #fail(e) {
-    const text = `The model could not start: ${e?.message ?? e}`;
-    this.#message.textContent = text;
+    const why = String(e?.message ?? e);
+    this.#message.textContent = this.#i18n ? this.#i18n.t('app.failed', { why }) : why;
     this.#message.hidden = false;
-    console.error(`<${TAG}> ${text}`);
+    console.error(`<${TAG}> The model could not start: ${why}`);
     this.#settle.reject(e);
   }
 
@@ -195,13 +226,19 @@ export class QuadturnSim extends HTMLElement {
       this.#play = null;
     }
     this.#readout = null;
-    this.#message.textContent = 'Loading the model…';
+    this.#message.textContent = this.#i18n?.t('app.loading') ?? '…';
     this.#message.hidden = false;
     this.#pending();
   }
 
   attributeChangedCallback(name, old, value) {
     if (!this.#play || old === value) return; // before the start, the start reads them all
+    if (name === 'locale') {
+      // Every word and number anew: the element starts again (its attributes kept).
+      this.#stop();
+      this.connectedCallback();
+      return;
+    }
     if (controlNames.includes(name)) {
       const v = value === null ? this.#defaultOf(name) : this.#control(name, value);
       if (v !== null) {
@@ -281,7 +318,8 @@ export class QuadturnSim extends HTMLElement {
   #showInvalid() {
     const messages = [...this.#invalid.values()];
     // On the view in words; the event and the console keep the model's own message.
-    this.#play?.notice(messages.length ? `Not used: ${messages.map(rangesInWords).join('; ')}.` : '');
+    const i18n = this.#i18n;
+    this.#play?.notice(messages.length ? i18n.t('element.notUsed', { errors: messages.map((m) => errorWords(i18n, m)).join('; ') }) : '');
   }
 }
 

@@ -187,7 +187,7 @@ test('E3. values that are not valid are named on the view, the console and in an
       ['speed', '3', "invalid speed = '3': valid range is one of 0.1, 0.25, 0.5, 1, 2, 4"],
     ];
     // The view words the ranges ("from −2 to 2 rad"); the console and the event keep the model's message.
-    const inWords = (m) => page.evaluate(async (m) => (await import('./js/controls/labels.js')).rangesInWords(m), m);
+    const inWords = (m) => page.evaluate(async (m) => (await import('./js/controls/labels.js')).errorWords(await (await import('./js/i18n/i18n.js')).loadI18n('en'), m), m);
     for (const [name, value, message] of cases) {
       await setAttr(page, '#slow', name, value);
       const s = await state(page, '#slow');

@@ -636,7 +636,7 @@ test('12a. goal steering: the corner course with the "best" policy is reached, t
     await fastForward(page, 0.5);
     assert.equal(await mode(page), 'goal');
     assert.equal(await locked(page), true, 'the sliders take no input while the controller steers');
-    assert.match(await text(page, 'out-state'), /^To the goal, \d+ %: /);
+    assert.match(await text(page, 'out-state'), /^To the goal, \d+\s?%: /);
 
     // On the Walk and turn screen, the locked sliders say why, with a Stop beside them.
     await goScreen(page, 'walk');
@@ -853,7 +853,7 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     await page.click('#ghost-apply');
     // The ghost's status words its verdict: a steady turn with its radius.
     const k = await waitFor(async () => {
-      const m = /turning steadily, radius ([\d.]+) cm left/.exec(await text(page, 'ghost-status'));
+      const m = /[Tt]urning steadily, radius ([\d.]+) cm left/.exec(await text(page, 'ghost-status'));
       return m && 1 / Number(m[1]) > 0.03 && 1 / Number(m[1]);
     }, WAIT, { label: 'the ghost to turn', page });
     const main = await waitReadout(page, 'out-curvature', (v) => Math.abs(v) < 0.01, 'to read a straight walk (the model itself)');
@@ -879,7 +879,7 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     await page.click('#ghost-start');
     const status = await waitFor(async () => {
       const s = await text(page, 'ghost-status');
-      return /progress \d+ %/.test(s) && s;
+      return /progress \d+\s?%/.test(s) && s;
     }, 5000, { label: 'the ghost to follow the course', page });
     assert.equal(await page.isDisabled('#ghost-apply'), true, 'the ghost\'s fields are off while its controller drives it');
     assert.equal(await mode(page), 'goal', 'the model still follows its goal');

@@ -17,13 +17,16 @@ import { Ghost } from './steering/ghost.js';
 import { SequencePanel } from './steering/sequence.js';
 import { Tour } from './tour/tour.js';
 import { bindTabs } from './tabs.js';
-import { rangesInWords } from './controls/labels.js';
+import { errorWords } from './controls/labels.js';
+import { pageI18n } from './i18n/i18n.js';
+import { LOCALES } from './i18n/locales.js';
 
 const $ = (id) => document.getElementById(id);
 const SCREENS = ['walk', 'steer', 'figures', 'tour'];
 
 async function main() {
-  const wasm = await init();
+  const [wasm, i18n] = await Promise.all([init(), pageI18n()]);
+  const t = (key, args) => i18n.t(key, args);
   const rows = controlTable();
   const layout = frameLayout();
   const presets = presetList();
@@ -50,6 +53,7 @@ async function main() {
     shown: embed ? url.shown ?? CONTROL_NAMES : CONTROL_NAMES,
     presets,
     compact: embed,
+    i18n,
     hooks: {
       scene: () => ({ ghost: ghost.scene(), course: steer.coursePath }),
       advance: (s) => ghost.advance(s),
@@ -73,7 +77,7 @@ async function main() {
       tap: (p) => steer.placePoint(p.x, p.y),
       pushDrag(g, perCm) {
         const j = pusher.fromDrag(g, perCm);
-        return `${j.size.toFixed(0)} g·cm/s${j.capped ? ' (limit)' : ''}`;
+        return t('push.drag', { size: i18n.qty(j.size, 0, 'g·cm/s'), capped: j.capped ? 'yes' : 'no' });
       },
       pushDrop: (g, perCm) => pusher.apply(pusher.fromDrag(g, perCm)),
       toolChanged(tool) {
@@ -96,6 +100,7 @@ async function main() {
     onStart: () => sequence.dropped(),
     onActive: handBack,
     notice: (text) => play.notice(text),
+    i18n,
   });
   sequence = new SequencePanel($('box-seq'), {
     examples: exampleSchedules(),
@@ -104,6 +109,7 @@ async function main() {
     load: (c) => play.setManual(c),
     onStart: () => steer.beforeReset(),
     onActive: handBack,
+    i18n,
   });
   ghost = new Ghost($('box-ghost'), {
     Simulation,
@@ -114,6 +120,7 @@ async function main() {
     getSim: sim,
     steer,
     onChange: () => play.renderer.resetView(),
+    i18n,
   });
   pusher = new Pusher({
     limit: pushLimit(),
@@ -121,10 +128,9 @@ async function main() {
     getSim: sim,
     pose: () => play.pose(),
     status: $('push-status'),
+    i18n,
   });
-  $('push-scale').textContent = String(PUSH_PER_CM);
-  $('push-limit').textContent = String(pushLimit());
-  $('push-button').textContent = String(BUTTON_PUSH);
+  i18n.render($('push-about'), 'push.about', { perCm: i18n.qty(PUSH_PER_CM, 0, 'g·cm/s'), limit: i18n.qty(pushLimit(), 0, 'g·cm/s'), button: i18n.qty(BUTTON_PUSH, 0, 'g·cm/s') });
   $('push-left').addEventListener('click', () => pusher.apply(pusher.sideways(1)));
   $('push-right').addEventListener('click', () => pusher.apply(pusher.sideways(-1)));
 
@@ -149,7 +155,7 @@ async function main() {
     const h = decodeURIComponent(location.hash.slice(1));
     if (!h) return null;
     if (SCREENS.includes(h)) return h;
-    play.notice(`The link's screen "#${h}" does not exist; the screens are ${SCREENS.map((s) => `#${s}`).join(', ')}.`);
+    play.notice(t('link.screen', { screen: `#${h}`, screens: SCREENS.map((s) => `#${s}`).join(', ') }));
     return null;
   };
   showScreen('walk');
@@ -175,6 +181,7 @@ async function main() {
   // The Tour: each regime from its settled gait (and its rival beside it as a ghost), at 1x.
   tour = new Tour($('screen-tour'), {
     presets,
+    i18n,
     show(controls, rival) {
       ghost.clear();
       play.load(controls, { settled: true });
@@ -219,14 +226,14 @@ async function main() {
   $('copy-link').addEventListener('click', async () => {
     const href = linkFor({
       controls: play.values(), defaults, speed: play.loop.speed, paused: !play.loop.playing,
-      projector: $('contrast').checked, screen: screens.current(),
+      projector: $('contrast').checked, screen: screens.current(), locale: i18n.given ? i18n.locale : null,
     });
     history.replaceState(null, '', href);
     try {
       await navigator.clipboard.writeText(href);
-      toast('Link copied: it opens the page with these settings.');
+      toast(t('link.copied'));
     } catch {
-      toast(`Link to these settings (in the address bar): ${href}`);
+      toast(t('link.shown', { href }));
     }
   });
 
@@ -244,7 +251,7 @@ async function main() {
     screens.select('walk');
     $('help').close();
     history.replaceState(null, '', location.pathname);
-    toast('Everything is back to its start (projector mode stays as it is).');
+    toast(t('resetAll.done'));
   });
 
   $('help-open').addEventListener('click', () => $('help').showModal());
@@ -256,15 +263,31 @@ async function main() {
   if (url.speed) play.setSpeed(url.speed);
   if (url.paused) play.loop.setPlaying(false);
   if (url.projector) projector(true);
-  if (url.errors.length) play.notice(`Not used from the link (the defaults instead): ${url.errors.map(rangesInWords).join('; ')}.`);
+  const linkErrors = url.errors.map((e) => (e.key ? t(e.key, e.args) : errorWords(i18n, e.message)));
+  if (i18n.linkError !== null) linkErrors.push(t('link.locale', { value: i18n.linkError, locales: LOCALES.map((l) => l.code).join(', ') }));
+  if (linkErrors.length) play.notice(t('link.errors', { errors: linkErrors.join('; ') }));
+
+  // The language menu: the same settings in another language (a new page load: every word,
+  // number and the element's lang change at once).
+  const menu = $('locale');
+  for (const l of LOCALES) menu.append(Object.assign(new Option(l.name, l.code), { lang: l.code }));
+  menu.value = i18n.locale;
+  menu.addEventListener('change', () => {
+    location.assign(linkFor({
+      controls: play.values(), defaults, speed: play.loop.speed, paused: !play.loop.playing,
+      projector: $('contrast').checked, screen: screens.current(), locale: menu.value,
+    }));
+  });
 
   $('noscript-message').hidden = true;
   document.body.dataset.ready = '1';
 }
 
-main().catch((e) => {
+main().catch(async (e) => {
   const el = $('noscript-message');
-  el.textContent = `The model could not start: ${e.message ?? e}`;
+  const i18n = await pageI18n().catch(() => null);
+  const why = String(e.message ?? e);
+  el.textContent = i18n ? i18n.t('app.failed', { why }) : `The model could not start: ${why}`;
   el.hidden = false;
   console.error(e);
 });

@@ -1,14 +1,14 @@
 // The sliders: built from the model's parameter table (so their ranges, steps and units are the
 // model's own), with plain labels, a short hint and the detail (symbol, unit, range, the
-// paper's name) behind an info button, and the turn direction. Each turning slider has an
+// paper's name) behind an info button, and the turn direction, in the words of the locale. Each turning slider has an
 // "against the turn" box: the paper's future work, antagonistic configurations, sets a
 // strategy with the sign opposite to the turn direction.
 //
 // Everything is looked up inside the element given (`root`), never in the rest of the page.
 
-import { CONTROL_WORDS, TERM_WORDS, TURNING, rangeWords } from './labels.js';
+import { TERMS, TURNING, rangeWords } from './labels.js';
 
-function digits(step) {
+export function digits(step) {
   return Math.max(0, Math.min(3, Math.ceil(-Math.log10(step))));
 }
 
@@ -80,11 +80,11 @@ function touchDrag(row, input) {
   row.addEventListener('pointercancel', () => { g = null; });
 }
 
-/** The body's symbols a control's doc uses ("|s| < h"), each defined: [symbol, words]. */
-function terms(doc, bodyRows) {
+/** The body's symbols a control's words use ("|s| < h"), each defined: [symbol, words]. */
+function terms(i18n, text, bodyRows) {
   return bodyRows
-    .filter((b) => TERM_WORDS[b.symbol] && new RegExp(`(^|[^A-Za-z_])${b.symbol}([^A-Za-z_]|$)`).test(doc))
-    .map((b) => [b.symbol, `${TERM_WORDS[b.symbol]}; ${b.default} ${b.unit} for this mouse`]);
+    .filter((b) => TERMS.includes(b.symbol) && new RegExp(`(^|[^A-Za-z_])${b.symbol}([^A-Za-z_]|$)`).test(text))
+    .map((b) => [b.symbol, i18n.t('control.term', { words: i18n.t(`term.${b.symbol}`), value: i18n.qty(b.default, 6, b.unit, { trim: true }) })]);
 }
 
 export class ControlPanel {
@@ -95,10 +95,12 @@ export class ControlPanel {
    *   step, doc, ...)
    * @param {object} o onChange(controls) with signed values, on every change by hand; shown: the
    *   names of the sliders to show (the others keep their values, out of sight); bodyRows: the
-   *   body's rows of the parameter table, to define the symbols the details use
+   *   body's rows of the parameter table, to define the symbols the details use; i18n: the
+   *   words (js/i18n)
    */
-  constructor(root, rows, { onChange, shown = rows.map((r) => r.name), bodyRows = [] }) {
+  constructor(root, rows, { onChange, shown = rows.map((r) => r.name), bodyRows = [], i18n }) {
     this.root = root;
+    this.i18n = i18n;
     this.rows = rows;
     this.bodyRows = bodyRows;
     this.onChange = onChange;
@@ -127,27 +129,32 @@ export class ControlPanel {
   }
 
   build(row) {
-    const words = CONTROL_WORDS[row.name] ?? { label: row.name, name: row.name, short: row.doc, paper: row.name, more: '' };
+    const i18n = this.i18n;
+    const words = (part) => i18n.t(`control.${row.name}.${part}`);
     const id = `ctl-${row.name}`;
     const turning = TURNING.includes(row.name);
     const min = turning ? 0 : row.min;
     const max = row.maxExclusive ? row.max - row.step : row.max;
     const out = el('output', { id: `${id}-value`, 'for': id });
     const input = el('input', { type: 'range', id, min: String(min), max: String(max), step: String(row.step), 'aria-describedby': `${id}-doc` });
-    const info = el('div', { id: `${id}-info`, class: 'info-pop', popover: 'auto', role: 'dialog', 'aria-label': `About ${words.name}` },
-      el('h3', {}, `${words.label} (${words.word ?? row.name})`),
-      el('p', {}, words.more),
+    const range = rangeWords(i18n, row);
+    const model = words('doc');
+    const info = el('div', { id: `${id}-info`, class: 'info-pop', popover: 'auto', role: 'dialog', 'aria-label': i18n.t('control.about', { name: words('name') }) },
+      el('h3', {}, i18n.t('control.heading', { label: words('label'), word: words('word') })),
+      el('p', {}, words('more')),
       el('dl', {},
-        el('dt', {}, 'In the paper'), el('dd', {}, `${words.paper}, symbol ${row.symbol}`),
-        el('dt', {}, 'Unit and range'), el('dd', {}, `${row.unit}; ${turning ? `0 to ${row.max} toward the turn (as a signed value ${rangeWords(row)}, positive to the left)` : rangeWords(row)}`),
-        el('dt', {}, 'The model'), el('dd', {}, row.doc),
-        ...terms(row.doc, this.bodyRows).flatMap(([symbol, text]) => [el('dt', {}, symbol), el('dd', {}, text)])),
-      el('button', { type: 'button', popovertarget: `${id}-info`, popovertargetaction: 'hide', class: 'close' }, 'Close'));
-    const infoButton = el('button', { type: 'button', id: `${id}-about`, class: 'info', popovertarget: `${id}-info`, 'aria-label': `About ${words.name}: symbol, unit, the paper's name` }, 'i');
+        el('dt', {}, i18n.t('control.inPaper')), el('dd', {}, i18n.t('control.paperName', { paper: words('paper'), symbol: row.symbol })),
+        el('dt', {}, i18n.t('control.unitRange')), el('dd', {}, turning
+          ? i18n.t('control.rangeTurning', { unit: row.unit, max: i18n.num(row.max, 6, { trim: true }), range })
+          : i18n.t('control.range', { unit: row.unit, range })),
+        el('dt', {}, i18n.t('control.model')), el('dd', {}, model),
+        ...terms(i18n, model, this.bodyRows).flatMap(([symbol, text]) => [el('dt', {}, symbol), el('dd', {}, text)])),
+      el('button', { type: 'button', popovertarget: `${id}-info`, popovertargetaction: 'hide', class: 'close' }, i18n.t('common.close')));
+    const infoButton = el('button', { type: 'button', id: `${id}-about`, class: 'info', popovertarget: `${id}-info`, 'aria-label': i18n.t('control.aboutButton', { name: words('name') }) }, 'i');
     const wrap = el('div', { class: 'slider', 'data-control': row.name },
-      el('div', { class: 'slider-head' }, el('label', { for: id }, words.label, ' ', el('span', { class: 'word' }, `(${words.word ?? row.name})`)), infoButton, out),
+      el('div', { class: 'slider-head' }, el('label', { for: id }, words('label'), ' ', el('span', { class: 'word' }, i18n.t('control.word', { word: words('word') }))), infoButton, out),
       el('div', { class: 'slider-row' }, input),
-      el('p', { class: 'doc', id: `${id}-doc` }, words.short),
+      el('p', { class: 'doc', id: `${id}-doc` }, words('short')),
       info);
     this.wraps[row.name] = wrap;
     touchDrag(wrap.querySelector('.slider-row'), input);
@@ -164,7 +171,7 @@ export class ControlPanel {
         this.onChange(this.values());
       });
       wrap.querySelector('.slider-row').append(el('label', { class: 'against' }, check,
-        el('span', { class: 'visually-hidden' }, `${words.name} `), 'against the turn'));
+        el('span', { class: 'visually-hidden' }, `${words('name')} `), i18n.t('control.against')));
       this.against[row.name] = check;
     }
     this.inputs[row.name] = input;
@@ -239,11 +246,10 @@ export class ControlPanel {
     const row = this.rows.find((r) => r.name === name);
     const input = this.inputs[name];
     const v = Number(input.value);
-    let text = `${v.toFixed(digits(row.step))} ${row.unit}`;
-    if (TURNING.includes(name) && v !== 0) {
-      text += this.sign(name) < 0 ? ' right' : ' left';
-      if (this.against[name].checked) text += ' (against the turn)';
-    }
+    const value = this.i18n.qty(v, digits(row.step), row.unit);
+    const turning = TURNING.includes(name) && v !== 0;
+    const side = !turning ? 'none' : this.sign(name) < 0 ? 'right' : 'left';
+    const text = this.i18n.t('control.value', { value, side, against: turning && this.against[name].checked ? 'yes' : 'no' });
     if (this.outputs[name].textContent !== text) this.outputs[name].textContent = text;
     input.setAttribute('aria-valuetext', text);
   }

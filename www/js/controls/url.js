@@ -2,7 +2,10 @@
 // The link is read once, at load; it is written only by "Copy link" (linkFor), so a reload
 // after a lesson does not hand the previous student's settings to the next class.
 // A bad value is reported (the parameter, the value as given, what is valid) and the default
-// used instead: never silently clamped or dropped.
+// used instead: never silently clamped or dropped. The errors are words to be (a key of the
+// string tables and its arguments, or the model's own message): the page words them in the
+// locale. Names and values stay as the link has them.
+// `locale` (the page's language) is read by js/i18n, and written here.
 
 export const CONTROL_NAMES = ['propulsion', 'bending', 'lateral-force', 'lateral-shift', 'axial-shift'];
 export const SPEEDS = ['0.1', '0.25', '0.5', '1', '2', '4'];
@@ -13,7 +16,7 @@ function flag(q, name, errors) {
   if (!q.has(name)) return null;
   const v = q.get(name);
   if (FLAGS.includes(v)) return v === '1';
-  errors.push(`${name} = "${v}": valid values are 0 and 1`);
+  errors.push({ key: 'link.values', args: { name, value: v, values: FLAGS.join(', ') } });
   return null;
 }
 
@@ -21,7 +24,7 @@ function flag(q, name, errors) {
  * @param {string} search location.search
  * @param {(name: string, value: number) => void} check throws with a message if invalid
  * @returns {{controls: object, speed: number|null, paused: boolean|null, projector: boolean|null,
- *   embed: boolean, shown: string[]|null, errors: string[]}}
+ *   embed: boolean, shown: string[]|null, errors: ({key, args}|{message})[]}}
  */
 export function readUrl(search, check) {
   const q = new URLSearchParams(search);
@@ -31,18 +34,21 @@ export function readUrl(search, check) {
     if (!q.has(name)) continue;
     const text = q.get(name);
     const value = text.trim() === '' ? NaN : Number(text);
+    if (Number.isNaN(value)) {
+      errors.push({ key: 'link.notNumber', args: { name, value: text } });
+      continue;
+    }
     try {
-      if (Number.isNaN(value)) throw new Error(`${name} = "${text}" is not a number`);
       check(name, value);
       controls[name] = value;
     } catch (e) {
-      errors.push(String(e.message ?? e));
+      errors.push({ message: String(e.message ?? e) });
     }
   }
   let speed = null;
   if (q.has('speed')) {
     if (SPEEDS.includes(q.get('speed'))) speed = Number(q.get('speed'));
-    else errors.push(`speed = "${q.get('speed')}": valid values are ${SPEEDS.join(', ')}`);
+    else errors.push({ key: 'link.values', args: { name: 'speed', value: q.get('speed'), values: SPEEDS.join(', ') } });
   }
   const paused = flag(q, 'paused', errors);
   const projector = flag(q, 'projector', errors);
@@ -53,7 +59,7 @@ export function readUrl(search, check) {
     const given = q.get('controls');
     const names = given.split(',').map((s) => s.trim()).filter(Boolean);
     const bad = names.filter((n) => !CONTROL_NAMES.includes(n));
-    if (bad.length) errors.push(`controls = "${given}": ${bad.map((b) => `"${b}"`).join(', ')} is not a control; valid names are ${CONTROL_NAMES.join(', ')}`);
+    if (bad.length) errors.push({ key: 'link.controls', args: { value: given, bad: bad.map((b) => `"${b}"`).join(', '), count: bad.length, names: CONTROL_NAMES.join(', ') } });
     else shown = names;
   }
   return { controls, speed, paused, projector, embed, shown, errors };
@@ -61,9 +67,10 @@ export function readUrl(search, check) {
 
 /**
  * The link to the page with these settings: the controls that differ from the defaults
- * (signed), the speed unless 1, paused=1 when paused, projector=1, and the screen as the hash.
+ * (signed), the speed unless 1, paused=1 when paused, projector=1, the locale when one was
+ * chosen (the link's or the language menu's), and the screen as the hash.
  */
-export function linkFor({ controls, defaults, speed, paused, projector, screen }, href = location.href) {
+export function linkFor({ controls, defaults, speed, paused, projector, screen, locale = null }, href = location.href) {
   const url = new URL(href);
   const q = new URLSearchParams();
   const old = new URLSearchParams(url.search);
@@ -75,6 +82,7 @@ export function linkFor({ controls, defaults, speed, paused, projector, screen }
   if (speed && speed !== 1) q.set('speed', String(speed));
   if (paused) q.set('paused', '1');
   if (projector) q.set('projector', '1');
+  if (locale) q.set('locale', locale);
   url.search = q.toString();
   url.hash = screen ? `#${screen}` : '';
   return url.href;

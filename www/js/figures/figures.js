@@ -8,7 +8,8 @@
 import init, { strategies as strategyTable, bodies as bodyTable, panelPlan } from '../../pkg/quadturn.js';
 import { makeGrid, parseKind, cellControls, cellText, controlsText, describe, toCsv, fmt, short, digitsFor } from './sweep-grid.js';
 import { SweepPool, POOL_SIZE } from './sweep-pool.js';
-import { rangesInWords } from '../controls/labels.js';
+import { errorWords } from '../controls/labels.js';
+import { pageI18n } from '../i18n/i18n.js';
 import { Heatmap, curvatureRange, render, SHARED_SCALE, BAND_EDGES } from './heatmap.js';
 
 const $ = (id) => document.getElementById(id);
@@ -17,6 +18,7 @@ const MINUS = '\u2212';
 
 // The page's model instance (shared with main.js: init() returns the one instance) for the
 // strategies, the bodies and the panels' plans; the sweeps run in the workers' own instances.
+const i18n = await pageI18n();
 const ready = init().then(() => ({ table: strategyTable(), bodies: bodyTable() }));
 const MOUSE = 'mouse';
 
@@ -74,7 +76,7 @@ function draw() {
 
 /** The visible status line; `announce` also tells screen readers (progress would be too chatty). */
 function status(message, announce = true) {
-  const text = rangesInWords(message);
+  const text = message;
   $('fig-status').textContent = text;
   if (announce) $('fig-announce').textContent = text;
 }

@@ -4,7 +4,8 @@
 //
 // `V` is the view: { X(x), Y(y) world cm -> canvas px, scale (px per cm), px (line unit),
 // dpr, L (frame layout) }. `S` is the style: { P (palette), contrast, alpha, traceStyle(tag)
-// -> {colour, dash, width}, limbLabels, forces, loads, perDyn (cm of arrow per dyn), label,
+// -> {colour, dash, width}, limbLabels, forces, loads (with i18n, the words of the loads' labels),
+// perDyn (cm of arrow per dyn), label,
 // labelSide (+1 right of the head, -1 left) }.
 
 import { arrow, diamond, haloLabel, label } from './shapes.js';
@@ -147,7 +148,7 @@ export function drawBody(ctx, V, f, S) {
     if (S.limbLabels) label(ctx, LIMBS[i], X(pxw) + 1.3 * r, Y(pyw) - 1.3 * r, colour, dpr, S.contrast);
     if (S.loads && stance) {
       const load = f[limb(i, L.load)];
-      label(ctx, `${(load / 1000).toFixed(1)}k dyn`, X(pxw) + 1.3 * r, Y(pyw) + 2.2 * r, P.text, dpr, S.contrast);
+      label(ctx, S.i18n.t('view.load', { load: S.i18n.num(load / 1000, 1) }), X(pxw) + 1.3 * r, Y(pyw) + 2.2 * r, P.text, dpr, S.contrast);
     }
     if (S.forces && stance) {
       // Propulsion (along the paw's displacement) and, on forelimbs, the lateral force.

@@ -43,8 +43,10 @@ export function tagColour(tag, contrast) {
 }
 
 export class Renderer {
-  constructor(canvas, layout) {
+  /** @param canvas the view; @param layout frameLayout(); @param i18n the words on the view */
+  constructor(canvas, layout, i18n) {
     this.canvas = canvas;
+    this.i18n = i18n;
     this.ctx = canvas.getContext('2d');
     this.L = layout;
     this.options = { follow: true, forces: false, loads: false, contrast: false, propulsion: 330, inset: { top: 0, bottom: 0 } };
@@ -145,8 +147,8 @@ export class Renderer {
     if (course) this.course(ctx, V, P, course);
 
     const mainStyle = {
-      P, contrast: o.contrast, alpha: 1, limbLabels: true, forces: o.forces, loads: o.loads,
-      perDyn: PROPULSION_ARROW / o.propulsion, label: ghost ? 'model' : null,
+      P, contrast: o.contrast, alpha: 1, limbLabels: true, forces: o.forces, loads: o.loads, i18n: this.i18n,
+      perDyn: PROPULSION_ARROW / o.propulsion, label: ghost ? this.i18n.t('view.model') : null,
       traceStyle: (tag) => (tag === 0
         ? { colour: P.trace, dash: [6, 4], width: 2 }
         : { colour: tagColour(tag, o.contrast), dash: [], width: 3 }),
@@ -192,7 +194,7 @@ export class Renderer {
       ctx.moveTo(gx - 1.4 * r, gy); ctx.lineTo(gx + 1.4 * r, gy);
       ctx.moveTo(gx, gy - 1.4 * r); ctx.lineTo(gx, gy + 1.4 * r);
       ctx.stroke();
-      haloLabel(ctx, 'goal', gx + 1.5 * r, gy - 1.5 * r, P.goal, P.bg, V.dpr, this.options.contrast);
+      haloLabel(ctx, this.i18n.t('view.goal'), gx + 1.5 * r, gy - 1.5 * r, P.goal, P.bg, V.dpr, this.options.contrast);
     }
     ctx.restore();
   }
@@ -242,7 +244,7 @@ export class Renderer {
     ctx.lineTo(x + len, y);
     ctx.lineTo(x + len, y - 6 * dpr);
     ctx.stroke();
-    label(ctx, `${cm} cm (grid ${5} cm)`, x, y - 10 * dpr, P.text, dpr, this.options.contrast);
+    label(ctx, this.i18n.t('view.scale', { length: this.i18n.qty(cm, 0, 'cm'), grid: this.i18n.qty(5, 0, 'cm') }), x, y - 10 * dpr, P.text, dpr, this.options.contrast);
   }
 }
 

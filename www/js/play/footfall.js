@@ -9,8 +9,10 @@ const WINDOW = 6; // s shown
 const ROWS = ['RH', 'LH', 'RF', 'LF'];
 
 export class Footfalls {
-  constructor(canvas) {
+  /** @param canvas the strip; @param i18n the words (its seconds, the locale's numbers) */
+  constructor(canvas, i18n) {
     this.canvas = canvas;
+    this.i18n = i18n;
     this.ctx = canvas.getContext('2d');
     this.clear();
   }
@@ -68,7 +70,7 @@ export class Footfalls {
     for (let s = Math.ceil(t0); s <= now; s++) {
       if (s < 0) continue;
       ctx.fillRect(X(s), h - bottom, 1 * dpr, 4 * dpr);
-      ctx.fillText(`${s} s`, X(s) + 2 * dpr, h - 3 * dpr);
+      ctx.fillText(this.i18n.qty(s, 0, 's'), X(s) + 2 * dpr, h - 3 * dpr);
     }
   }
 }

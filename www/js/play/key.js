@@ -31,30 +31,30 @@ const arrow = (colour, width) => [
   shape('path', { d: `M ${W - 2} ${H / 2} L ${W - 10} ${H / 2 - 5} L ${W - 10} ${H / 2 + 5} Z`, fill: colour }),
 ];
 
-/** The entries: [words, swatch(P, w)] with w the palette's line unit. */
+/** The entries: [the words' key, swatch(P, w)] with w the palette's line unit. */
 const ENTRIES = [
-  ['paw on the ground (stance)', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: P.limbs.LF, stroke: P.limbs.LF, 'stroke-width': 2 * w })]],
-  ['paw in the air: where it will land', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: 'none', stroke: P.limbs.LF, 'stroke-width': 2 * w })]],
-  ['shifted landing point', (P, w) => [shape('path', { d: `M ${W / 2} 2 L ${W / 2 + 6} ${H / 2} L ${W / 2} ${H - 2} L ${W / 2 - 6} ${H / 2} Z`, fill: 'none', stroke: P.shifted, 'stroke-width': 2 * w })]],
-  ['support polygon', (P, w) => [shape('rect', { x: 3, y: 2, width: W - 6, height: H - 4, fill: P.support, stroke: P.supportEdge, 'stroke-width': 2 * w })]],
-  ['centre of mass', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: P.com, stroke: P.bg, 'stroke-width': w })]],
-  ['path of the centre of mass', (P, w) => [line(P.trace, 2 * w, '6 4')]],
-  ['propulsion (arrows on)', (P, w) => arrow(P.force, 2.5 * w)],
-  ['lateral force (arrows on)', (P, w) => arrow(P.lateral, 2.5 * w)],
-  ['inverted pendulum (arrows on)', (P, w) => arrow(P.pendulum, 3 * w)],
-  ['course to follow', (P, w) => [line(P.course, 1.5 * w, '10 6')]],
-  ['goal', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: 'none', stroke: P.goal, 'stroke-width': 2.5 * w })]],
-  ['push being dragged', (P, w) => arrow(P.push, 3 * w)],
-  ['ghost (a copy to compare)', (P, w) => [line(P.ghost, 2.5 * w, '2 3')]],
+  ['key.stance', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: P.limbs.LF, stroke: P.limbs.LF, 'stroke-width': 2 * w })]],
+  ['key.swing', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: 'none', stroke: P.limbs.LF, 'stroke-width': 2 * w })]],
+  ['key.shifted', (P, w) => [shape('path', { d: `M ${W / 2} 2 L ${W / 2 + 6} ${H / 2} L ${W / 2} ${H - 2} L ${W / 2 - 6} ${H / 2} Z`, fill: 'none', stroke: P.shifted, 'stroke-width': 2 * w })]],
+  ['key.support', (P, w) => [shape('rect', { x: 3, y: 2, width: W - 6, height: H - 4, fill: P.support, stroke: P.supportEdge, 'stroke-width': 2 * w })]],
+  ['key.com', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: P.com, stroke: P.bg, 'stroke-width': w })]],
+  ['key.trace', (P, w) => [line(P.trace, 2 * w, '6 4')]],
+  ['key.propulsion', (P, w) => arrow(P.force, 2.5 * w)],
+  ['key.lateral', (P, w) => arrow(P.lateral, 2.5 * w)],
+  ['key.pendulum', (P, w) => arrow(P.pendulum, 3 * w)],
+  ['key.course', (P, w) => [line(P.course, 1.5 * w, '10 6')]],
+  ['key.goal', (P, w) => [shape('circle', { cx: W / 2, cy: H / 2, r: 5, fill: 'none', stroke: P.goal, 'stroke-width': 2.5 * w })]],
+  ['key.push', (P, w) => arrow(P.push, 3 * w)],
+  ['key.ghost', (P, w) => [line(P.ghost, 2.5 * w, '2 3')]],
 ];
 
-/** Fill the list `ul` with the key in the normal or the projector palette. */
-export function drawKey(ul, contrast) {
+/** Fill the list `ul` with the key in the normal or the projector palette, in i18n's words. */
+export function drawKey(ul, contrast, i18n) {
   const P = contrast ? PALETTE.contrast : PALETTE.normal;
-  ul.replaceChildren(...ENTRIES.map(([words, swatch]) => {
+  ul.replaceChildren(...ENTRIES.map(([key, swatch]) => {
     const li = document.createElement('li');
     const s = svg(...swatch(P, P.line));
-    li.append(s, words);
+    li.append(s, i18n.t(key));
     return li;
   }));
   ul.classList.toggle('on-dark', contrast);

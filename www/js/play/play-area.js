@@ -7,16 +7,17 @@
 // What the measures say of the gait is the model's verdict (readout().state): the figures'
 // steady-turn rule, applied in the model, never here.
 
-import { PLAY_AREA_HTML } from './markup.js';
+import { PLAY_AREA_HTML, SPEED_OPTIONS } from './markup.js';
 import { StateViews } from '../../pkg/views.js';
 import { Loop } from './loop.js';
 import { Renderer } from './draw.js';
 import { Footfalls } from './footfall.js';
-import { Measures, stateText, fallWords, fallShort, verdictSpeech } from './measures.js';
+import { Measures, stateText, verdictSpeech } from './measures.js';
 import { bindTools } from './tools.js';
 import { drawKey } from './key.js';
 import { ControlPanel } from '../controls/sliders.js';
-import { TURNING } from '../controls/labels.js';
+import { TURNING, fallWords } from '../controls/labels.js';
+import { localize } from '../i18n/i18n.js';
 
 const READOUT_MS = 100;
 /** What one press of Step advances: a frame at 60 frames per second (s). */
@@ -28,19 +29,35 @@ const ANNOUNCE_MS = 4000;
 const PROBE_SECONDS = 40;
 /** The fractions of the turn "Turn less and reset" tries, in order. */
 const BACKOFF = [0.5, 0.25, 0.125, 0.0625];
-const TOOL_TEXT = {
-  goal: 'Goal tool: tap or click the view to send the animal there.',
-  push: 'Push tool: drag on the view to push the body (Esc cancels a drag).',
-};
-const LOCK_TEXT = {
-  goal: 'A goal is steering: the sliders show what it applies.',
-  schedule: 'A sequence is running: the sliders show what it applies.',
-};
+const TOOLS = ['goal', 'push'];
+const LOCKS = ['goal', 'schedule'];
 
 const noop = () => {};
 
 /** The measures under the view, by name (their outputs are #out-NAME). */
 export const MEASURES = ['speed', 'curvature', 'radius'];
+
+/** A preset's name (preset.ID.name), the model's own if the tables lack it. */
+export function presetName(i18n, p) {
+  return i18n.has(`preset.${p.id}.name`) ? i18n.t(`preset.${p.id}.name`) : p.name;
+}
+
+/** A preset's description in words (preset.ID.description), with its controls and its regime's
+ * speed band (the paper's) as the model has them. */
+export function presetDescription(i18n, p) {
+  if (!i18n.has(`preset.${p.id}.description`)) return p.description;
+  const c = p.controls;
+  const band = p.regime?.turn ?? {};
+  return i18n.t(`preset.${p.id}.description`, {
+    propulsion: i18n.qty(c.propulsion, 0, 'dyn'),
+    bending: i18n.qty(c.bending, 2, 'rad', { trim: true }),
+    lateralForce: i18n.qty(c['lateral-force'], 0, 'dyn'),
+    lateralShift: i18n.qty(c['lateral-shift'], 2, 'cm', { trim: true }),
+    axialShift: i18n.qty(c['axial-shift'], 2, 'cm', { trim: true }),
+    low: i18n.num(band.low ?? NaN, 1, { trim: true }),
+    high: i18n.num(band.high ?? NaN, 1, { trim: true }),
+  });
+}
 
 export class PlayArea {
   /**
@@ -50,7 +67,8 @@ export class PlayArea {
    *   define the symbols in the sliders' details), start (controls to start from), shown (names of
    *   the sliders to show), presets (presets() or null for none), footfall (bool), compact
    *   (bool: the play area alone in a small frame, as the page's embed and the <quadturn-sim>
-   *   element show it: no presets, no footfall strip, the sliders beside the view), hooks:
+   *   element show it: no presets, no footfall strip, the sliders beside the view), i18n (the
+   *   words, js/i18n), hooks:
    *   { scene() -> {ghost, course}, advance(s) (also after a Step, with the seconds it took),
    *     readout(r), state(r) -> text|null,
    *     reset() to stop what drives the model before a reset, stop() for the Stop button by
@@ -61,18 +79,21 @@ export class PlayArea {
     this.root = root;
     this.hooks = { scene: () => ({}), advance: noop, readout: noop, state: () => null, reset: noop, stop: noop, changed: noop, tap: noop, pushDrag: () => '', pushDrop: noop, toolChanged: noop, ...o.hooks };
     this.layout = o.layout;
+    this.i18n = o.i18n;
     root.classList.add('play-area');
     root.classList.toggle('compact', Boolean(o.compact));
     root.innerHTML = PLAY_AREA_HTML;
+    localize(root, o.i18n);
     this.$ = (id) => root.querySelector(`#${id}`);
+    for (const option of this.$('speed').options) option.textContent = o.i18n.t('time.speedOption', { speed: o.i18n.num(Number(option.value), 2, { trim: true }) });
 
     this.Simulation = o.Simulation;
     this.compact = Boolean(o.compact);
     this.sim = new o.Simulation(o.start);
     this.views = new StateViews(o.memory, o.layout);
-    this.renderer = new Renderer(this.$('view'), o.layout);
-    this.footfalls = new Footfalls(this.$('footfall'));
-    this.measures = new Measures(root);
+    this.renderer = new Renderer(this.$('view'), o.layout, o.i18n);
+    this.footfalls = new Footfalls(this.$('footfall'), o.i18n);
+    this.measures = new Measures(root, o.i18n);
     this.tool = 'none';
     this.drag = null; // the push being dragged, for drawing its arrow
     this.fallen = false;
@@ -82,6 +103,7 @@ export class PlayArea {
     this.panel = new ControlPanel(root.querySelector('.pa-controls'), o.rows, {
       shown: o.shown,
       bodyRows: o.bodyRows ?? [],
+      i18n: o.i18n,
       onChange: (c) => this.changedByHand(c),
     });
     this.panel.set(o.start);
@@ -105,7 +127,7 @@ export class PlayArea {
       render: () => this.render(),
       onState: (playing) => {
         this.$('play').setAttribute('aria-pressed', String(playing));
-        this.$('play').textContent = playing ? 'Pause' : 'Play';
+        this.$('play').textContent = this.i18n.t(playing ? 'time.pause' : 'time.play');
       },
     });
     this.timeControls();
@@ -113,7 +135,7 @@ export class PlayArea {
     this.fallActions();
     this.tools();
     this.$('manual-stop').addEventListener('click', () => this.hooks.stop());
-    drawKey(this.$('key'), false);
+    drawKey(this.$('key'), false, o.i18n);
     this.readTimer = setInterval(() => this.update(), READOUT_MS);
     this.perfTimer = setInterval(() => this.measures.timings(this.loop.timings()), 1000);
   }
@@ -183,13 +205,13 @@ export class PlayArea {
     box.hidden = !list;
     if (!list) return;
     const select = this.$('preset');
-    for (const p of list) select.append(new Option(p.name, p.id));
+    for (const p of list) select.append(new Option(presetName(this.i18n, p), p.id));
     select.addEventListener('change', () => {
       const p = list.find((x) => x.id === select.value);
       if (!p) return;
       this.load(p.controls, { settled: true });
       select.value = p.id;
-      this.$('preset-description').textContent = `${p.description} Started from the settled gait: the start-up ran off-screen.`;
+      this.$('preset-description').textContent = this.i18n.t('preset.started', { description: presetDescription(this.i18n, p) });
     });
   }
 
@@ -205,7 +227,7 @@ export class PlayArea {
     this.locked = mode;
     this.$('manual-controls').disabled = Boolean(mode);
     this.$('manual-note').hidden = !mode;
-    this.$('manual-note-text').textContent = mode ? LOCK_TEXT[mode] ?? '' : '';
+    this.$('manual-note-text').textContent = LOCKS.includes(mode) ? this.i18n.t(`lock.${mode}`) : '';
   }
 
   /** Manual control again: the sliders take the model's targets (the controls last in use). */
@@ -301,7 +323,7 @@ export class PlayArea {
 
   setContrast(on) {
     this.renderer.set({ contrast: on });
-    drawKey(this.$('key'), on);
+    drawKey(this.$('key'), on, this.i18n);
   }
 
   /** A message on the view (a bad link, a goal that could not start), until closed; ''
@@ -353,7 +375,7 @@ export class PlayArea {
     this.drag = null;
     this.$('view').dataset.tool = tool;
     this.$('tool-chip').hidden = tool === 'none';
-    this.$('tool-text').textContent = TOOL_TEXT[tool] ?? '';
+    this.$('tool-text').textContent = TOOLS.includes(tool) ? this.i18n.t(`tool.${tool}`) : '';
     this.hooks.toolChanged(tool);
   }
 
@@ -368,9 +390,10 @@ export class PlayArea {
       const { controls, fraction } = this.turnLess(c);
       this.setManual(controls);
       this.restart();
+      const i18n = this.i18n;
       this.$('backoff-text').textContent = fraction
-        ? `The turn is down to ${fraction === 0.5 ? 'half' : `1/${1 / fraction}`} of what fell: that walked through a trial run of ${PROBE_SECONDS} s.`
-        : `Even 1/${1 / BACKOFF[BACKOFF.length - 1]} of the turn fell in a trial run: the turn is off.`;
+        ? i18n.t('fall.backedOff', { part: 1 / fraction, seconds: i18n.qty(PROBE_SECONDS, 0, 's') })
+        : i18n.t('fall.turnedOff', { part: 1 / BACKOFF[BACKOFF.length - 1] });
       this.$('backoff-text').hidden = false;
     });
   }
@@ -410,15 +433,15 @@ export class PlayArea {
     } else if (this.locked) {
       this.handBack();
     }
-    this.measures.show(r, this.pose(), this.hooks.state(r) ?? stateText(r));
+    this.measures.show(r, this.pose(), this.hooks.state(r) ?? stateText(this.i18n, r));
     if (this.fallen || !this.$('notice').hidden) this.keepClear(); // the window may have changed
     this.announce(r);
     this.hooks.readout(r);
     if (r.failure && !this.fallen) {
       this.fallen = true;
       // Told once, here, beside the animal; in a small frame only the reason's first words.
-      const why = this.compact ? fallShort(r.failure) : fallWords(r.failure);
-      this.$('failure-text').textContent = `Fell at t = ${r.failure.time.toFixed(2)} s: ${why}.`;
+      const why = fallWords(this.i18n, r.failure, { short: this.compact });
+      this.$('failure-text').textContent = this.i18n.t('fall.at', { time: this.i18n.qty(r.failure.time, 2, 's'), why });
       this.$('failure').hidden = false;
       this.keepClear();
     }
@@ -427,7 +450,7 @@ export class PlayArea {
   /** The status line: the verdict when it changes, at most every ANNOUNCE_MS (a fall is told by
    * the fall's own alert, a goal or a sequence by its panel). */
   announce(r) {
-    const speech = r.mode === 'manual' ? verdictSpeech(r) : null;
+    const speech = r.mode === 'manual' ? verdictSpeech(this.i18n, r) : null;
     const key = speech && `${r.state}/${r.unsteady}`;
     const now = performance.now();
     if (!speech || key === this.spoken.key || now - this.spoken.at < ANNOUNCE_MS) return;

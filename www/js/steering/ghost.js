@@ -4,8 +4,8 @@
 // model's time. It steps in the same loop as the model, so both see the same simulated time.
 
 import { StateViews } from '../../pkg/views.js';
-import { CONTROL_WORDS, rangesInWords } from '../controls/labels.js';
-import { verdictText, fallWords } from '../play/measures.js';
+import { errorWords, fallWords } from '../controls/labels.js';
+import { verdictText } from '../play/measures.js';
 
 
 export class Ghost {
@@ -22,8 +22,8 @@ export class Ghost {
     this.label = '';
     this.inputs = {};
     this.build();
-    this.$('ghost-policy').append(new Option('Same as the model (keep its course)', ''));
-    for (const p of this.policies) this.$('ghost-policy').append(new Option(p.name, p.id));
+    this.$('ghost-policy').append(new Option(this.i18n.t('ghost.samePolicy'), ''));
+    for (const p of this.policies) this.$('ghost-policy').append(new Option(this.steer.policyName(p.id), p.id));
     this.$('ghost-start').addEventListener('click', () => this.start());
     this.$('ghost-remove').addEventListener('click', () => this.remove());
     this.$('ghost-form').addEventListener('submit', (e) => {
@@ -43,7 +43,7 @@ export class Ghost {
       field.className = 'field';
       const label = document.createElement('label');
       label.htmlFor = id;
-      label.textContent = `${CONTROL_WORDS[row.name]?.name ?? row.name} (${row.unit})`;
+      label.textContent = this.i18n.t('ghost.field', { name: this.i18n.t(`control.${row.name}.name`), unit: row.unit });
       const input = document.createElement('input');
       const edge = row.maxExclusive ? row.step : 0;
       Object.assign(input, {
@@ -78,13 +78,13 @@ export class Ghost {
       this.sim = main.fork();
       if (policy) this.sim.setGoal({ ...spec, policy });
     } catch (e) {
-      this.message(`The ghost could not start: ${e.message ?? e}`);
+      this.message(this.i18n.t('ghost.failed', { why: errorWords(this.i18n, e.message ?? e) }));
       this.remove();
       return;
     }
     this.fill(main.readout().applied);
     const goal = policy || (spec && spec.policy);
-    this.label = goal ? `ghost: ${this.steer.policyName(goal)}` : 'ghost';
+    this.label = goal ? this.i18n.t('ghost.viewPolicy', { policy: this.steer.policyName(goal) }) : this.i18n.t('ghost.view');
     this.onChange();
     this.show();
   }
@@ -123,7 +123,7 @@ export class Ghost {
       const text = this.inputs[row.name].value.trim();
       c[row.name] = text === '' ? NaN : Number(text);
       if (!Number.isFinite(c[row.name])) {
-        this.message(`Ghost ${row.name}: "${text}" is not a number.`);
+        this.message(this.i18n.t('ghost.notNumber', { name: this.i18n.t(`control.${row.name}.name`), value: text }));
         return;
       }
     }
@@ -131,7 +131,7 @@ export class Ghost {
       this.sim.setControls(c);
       this.message('');
     } catch (e) {
-      this.message(`Ghost: ${e.message ?? e}`);
+      this.message(this.i18n.t('ghost.refused', { why: errorWords(this.i18n, e.message ?? e) }));
     }
   }
 
@@ -164,7 +164,7 @@ export class Ghost {
   }
 
   message(text) {
-    this.$('ghost-message').textContent = rangesInWords(text);
+    this.$('ghost-message').textContent = text;
     this.$('ghost-message').hidden = !text;
   }
 
@@ -179,14 +179,15 @@ export class Ghost {
     for (const input of Object.values(this.inputs)) input.disabled = driven;
     this.$('ghost-apply').disabled = driven;
     // A value that rounds to zero reads 0, not -0.000.
-    const num = (x, d, unit) => (x === null || x === undefined ? '–' : `${(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x).toFixed(d)} ${unit}`);
-    const verdict = verdictText(r);
-    let text = `running: t = ${r.t.toFixed(2)} s, speed ${num(r.speed, 2, 'cm/s')}, ${verdict.charAt(0).toLowerCase()}${verdict.slice(1)}`;
+    const i18n = this.i18n;
+    let text = i18n.t('ghost.running', { time: i18n.qty(r.t, 2, 's'), speed: i18n.qty(r.speed, 2, 'cm/s'), verdict: verdictText(i18n, r) });
     if (s) {
-      text += `, ${s.configurationName}, progress ${(100 * s.progress).toFixed(0)} %`;
-      if (s.reached) text += `, goal reached in ${s.timeToGoal.toFixed(1)} s (path error ${s.pathErrorRms.toFixed(2)} cm RMS)`;
+      const reached = s.reached
+        ? i18n.t('ghost.reached', { time: i18n.qty(s.timeToGoal, 1, 's'), rms: i18n.qty(s.pathErrorRms, 2, 'cm') })
+        : '';
+      text = i18n.t('ghost.goal', { running: text, config: this.steer.configName(s), done: i18n.pct(s.progress), reached });
     }
-    if (r.failure) text = `fell at t = ${r.failure.time.toFixed(2)} s: ${fallWords(r.failure)}`;
+    if (r.failure) text = i18n.t('ghost.fell', { time: i18n.qty(r.failure.time, 2, 's'), why: fallWords(i18n, r.failure) });
     this.status(text);
   }
 
@@ -199,7 +200,7 @@ export class Ghost {
     const on = Boolean(this.sim);
     this.$('ghost-remove').disabled = !on;
     this.$('ghost-form').hidden = !on;
-    this.$('ghost-start').textContent = on ? 'Start a new ghost here' : 'Start ghost here';
-    if (!on) this.status('none');
+    this.$('ghost-start').textContent = this.i18n.t(on ? 'ghost.startNew' : 'ghost.start');
+    if (!on) this.status(this.i18n.t('common.none'));
   }
 }

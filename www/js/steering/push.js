@@ -2,6 +2,8 @@
 // drag in world cm, capped at the model's limit) or from the keyboard (a fixed push to the
 // left or right of the body's heading), and the outcome: did the gait recover or fall.
 
+import { errorWords } from '../controls/labels.js';
+
 // g·cm/s of impulse per cm of drag: for the 25-g body, each cm of drag is 1 cm/s of velocity
 // change. Walking at 10 cm/s, the model takes about 125 sideways and falls from about 150-300,
 // so that range spans a few cm of drag; the limit (1000) is beyond the following view.
@@ -11,9 +13,10 @@ export const PUSH_PER_CM = 25;
 export const BUTTON_PUSH = 100;
 const WATCH = 2; // s of simulated time without a fall that count as recovered
 
-const DIRECTIONS = ['forward', 'to the left', 'backward', 'to the right'];
+/** The directions of a push relative to the heading (push.dir.NAME in the string tables). */
+const DIRECTIONS = ['forward', 'left', 'backward', 'right'];
 
-/** Where an impulse points relative to the heading `yaw` (rad), in words. */
+/** Where an impulse points relative to the heading `yaw` (rad): a DIRECTIONS name. */
 function direction(jx, jy, yaw) {
   const a = Math.atan2(jy, jx) - yaw;
   const quarter = Math.round(a / (Math.PI / 2));
@@ -23,7 +26,7 @@ function direction(jx, jy, yaw) {
 export class Pusher {
   /**
    * @param {object} o limit (g·cm/s, pushLimit()), mass (g), getSim() -> Simulation,
-   *   pose() -> {t, yaw} of the live model now, status (element, role=status)
+   *   pose() -> {t, yaw} of the live model now, status (element, role=status), i18n (words)
    */
   constructor(o) {
     Object.assign(this, o);
@@ -56,19 +59,23 @@ export class Pusher {
   apply({ jx, jy, size, capped }) {
     const sim = this.getSim();
     if (sim.failed()) {
-      this.say('The model has fallen: reset it before pushing.');
+      this.say(this.i18n.t('push.fallen'));
       return;
     }
     try {
       sim.push(jx, jy);
     } catch (e) {
-      this.say(`Push refused: ${e.message ?? e}`);
+      this.say(this.i18n.t('push.refused', { why: errorWords(this.i18n, e.message ?? e) }));
       return;
     }
     const { t, yaw } = this.pose();
-    const text = `Push of ${size.toFixed(0)} g·cm/s${capped ? ' (the limit)' : ''}, Δv ${(size / this.mass).toFixed(1)} cm/s ${direction(jx, jy, yaw)}, at t = ${t.toFixed(2)} s`;
+    const i18n = this.i18n;
+    const text = i18n.t('push.done', {
+      size: i18n.qty(size, 0, 'g·cm/s'), capped: capped ? 'yes' : 'no', dv: i18n.qty(size / this.mass, 1, 'cm/s'),
+      direction: i18n.t(`push.dir.${direction(jx, jy, yaw)}`), time: i18n.qty(t, 2, 's'),
+    });
     this.pending = { t, text };
-    this.say(`${text}: watching…`);
+    this.say(i18n.t('push.watching', { push: text }));
   }
 
   /** Follow the last push to its outcome (called with the model's readout, a few times a second). */
@@ -76,13 +83,13 @@ export class Pusher {
     const p = this.pending;
     if (!p) return;
     if (r.failure && r.failure.time >= p.t) {
-      this.say(`${p.text}: the model fell ${(r.failure.time - p.t).toFixed(2)} s later.`);
+      this.say(this.i18n.t('push.fell', { push: p.text, later: this.i18n.qty(r.failure.time - p.t, 2, 's') }));
       this.pending = null;
     } else if (r.t < p.t) {
       this.pending = null; // reset before the outcome: there is none
       this.say('');
     } else if (r.t >= p.t + WATCH) {
-      this.say(`${p.text}: the gait recovered (no fall in ${WATCH} s).`);
+      this.say(this.i18n.t('push.recovered', { push: p.text, watch: this.i18n.qty(WATCH, 0, 's') }));
       this.pending = null;
     }
   }

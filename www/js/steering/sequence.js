@@ -2,10 +2,19 @@
 // n-th touchdown (Simulation.setSchedule), edited as JSON, run from a reset, and followed as
 // its steps are applied. The schedule's timing is the model's; this module asks and shows.
 
-import { rangesInWords } from '../controls/labels.js';
+import { errorWords } from '../controls/labels.js';
 
-function setText(set) {
-  return Object.entries(set ?? {}).map(([k, v]) => `${k} ${v}`).join(', ');
+/** A step's settings: the controls by their names in the schedule (as the JSON has them), each
+ * with its value the locale's way. */
+function setText(i18n, set) {
+  return i18n.list(Object.entries(set ?? {}).map(([k, v]) => i18n.t('seq.setting', { name: k, value: typeof v === 'number' ? i18n.num(v, 6, { trim: true }) : String(v) })));
+}
+
+/** An example's name or description (seq.ID.name, seq.ID.description), the model's own where
+ * the tables lack it. */
+function exampleWords(i18n, x, part) {
+  const key = `seq.${x.id}.${part}`;
+  return i18n.has(key) ? i18n.t(key) : x[part];
 }
 
 export class SequencePanel {
@@ -19,7 +28,8 @@ export class SequencePanel {
     this.$ = (id) => root.querySelector(`#${id}`);
     this.schedule = null; // the schedule running, as parsed
     this.shown = 0; // applied steps already listed
-    for (const x of this.examples) this.$('seq-example').append(new Option(x.name, x.id));
+    const i18n = this.i18n;
+    for (const x of this.examples) this.$('seq-example').append(new Option(exampleWords(i18n, x, 'name'), x.id));
     this.$('seq-example').addEventListener('change', () => this.pick());
     this.$('seq-form').addEventListener('submit', (e) => {
       e.preventDefault();
@@ -27,17 +37,20 @@ export class SequencePanel {
     });
     this.$('seq-stop').addEventListener('click', () => this.stop());
     this.pick();
-    this.state('none');
+    this.state(i18n.t('common.none'));
   }
 
   pick() {
     const x = this.examples.find((e) => e.id === this.$('seq-example').value);
     if (!x) return;
-    this.$('seq-description').textContent = x.description;
+    const i18n = this.i18n;
+    this.$('seq-description').textContent = exampleWords(i18n, x, 'description');
     this.$('seq-json').value = JSON.stringify(x.schedule, null, 2);
     const c = x.start;
-    this.$('seq-start-text').textContent = `propulsion ${c.propulsion} dyn, axial shift ${c['axial-shift']} cm`
-      + (c.bending || c['lateral-force'] || c['lateral-shift'] ? ', with a turn' : ', straight');
+    this.$('seq-use-start-text').textContent = i18n.t('seq.useStart', {
+      propulsion: i18n.qty(c.propulsion, 0, 'dyn'), axialShift: i18n.qty(c['axial-shift'], 2, 'cm', { trim: true }),
+      turn: c.bending || c['lateral-force'] || c['lateral-shift'] ? 'yes' : 'no',
+    });
     this.error('');
   }
 
@@ -52,14 +65,14 @@ export class SequencePanel {
     try {
       schedule = JSON.parse(this.$('seq-json').value);
     } catch (e) {
-      this.error(`The schedule is not valid JSON: ${e.message}`);
+      this.error(this.i18n.t('seq.json.invalid', { why: e.message }));
       return;
     }
     const probe = this.getSim().fork();
     try {
       probe.setSchedule(schedule); // the error names the step and the field
     } catch (e) {
-      this.error(`${e.message ?? e}`);
+      this.error(errorWords(this.i18n, e.message ?? e));
       return;
     } finally {
       probe.free();
@@ -79,7 +92,7 @@ export class SequencePanel {
     this.$('seq-applied').replaceChildren();
     this.$('seq-stop').disabled = false;
     this.error('');
-    this.state(`running: 0 of ${schedule.steps.length} steps applied`);
+    this.state(this.i18n.t('seq.state', { why: 'running', applied: 0, steps: schedule.steps.length }));
   }
 
   stop() {
@@ -96,23 +109,24 @@ export class SequencePanel {
     this.$('seq-use-start').checked = true;
     this.pick();
     this.$('seq-applied').replaceChildren();
-    this.state('none');
+    this.state(this.i18n.t('common.none'));
   }
 
   /** The model has dropped the schedule for a goal: forget it here too. */
   dropped() {
-    if (this.schedule) this.ended('replaced by a goal');
+    if (this.schedule) this.ended('replaced');
   }
 
+  /** @param why stopped, replaced (by a goal) or done */
   ended(why) {
     const n = this.schedule.steps.length;
-    this.state(`${why}: ${this.shown} of ${n} steps applied`);
+    this.state(this.i18n.t('seq.state', { why, applied: this.shown, steps: n }));
     this.schedule = null;
     this.$('seq-stop').disabled = true;
   }
 
   error(text) {
-    this.$('seq-error').textContent = rangesInWords(text);
+    this.$('seq-error').textContent = text;
     this.$('seq-error').hidden = !text;
   }
 
@@ -124,7 +138,7 @@ export class SequencePanel {
   /** The state shown on the view while a schedule runs. */
   stateText(r) {
     if (!this.schedule || r.failure) return null;
-    return `Following a sequence: ${this.shown} of ${this.schedule.steps.length} steps`;
+    return this.i18n.t('seq.view', { applied: this.shown, steps: this.schedule.steps.length });
   }
 
   /** List the steps applied since the last look (a few times a second). */
@@ -137,9 +151,13 @@ export class SequencePanel {
       const li = document.createElement('li');
       const step = this.schedule.steps[a.index];
       // A touchdown trigger's time is only known when it happens: show it beside the application.
-      const when = typeof step?.t === 'number' ? '' : `triggered at ${a.triggerTime.toFixed(3)} s, `;
-      li.textContent = `step ${a.index + 1} (${a.trigger}): ${when}applied at t = ${a.at.toFixed(3)} s`
-        + (step?.set ? ` — ${setText(step.set)}${step.ramp ? ` over ${step.ramp} s` : ''}` : '');
+      const i18n = this.i18n;
+      li.textContent = i18n.t('seq.step', {
+        n: a.index + 1, trigger: a.trigger, timed: typeof step?.t === 'number' ? 'yes' : 'no',
+        triggered: i18n.qty(a.triggerTime, 3, 's'), at: i18n.qty(a.at, 3, 's'),
+        set: step?.set ? 'yes' : 'no', settings: setText(i18n, step?.set),
+        ramp: step?.ramp ? 'yes' : 'no', over: i18n.qty(step?.ramp ?? NaN, 3, 's', { trim: true }),
+      });
       list.append(li);
     }
     this.shown = s.applied.length;
@@ -149,7 +167,7 @@ export class SequencePanel {
       this.ended('done');
       this.onActive(false);
     } else {
-      this.state(`running: ${this.shown} of ${s.steps} steps applied`);
+      this.state(this.i18n.t('seq.state', { why: 'running', applied: this.shown, steps: s.steps }));
     }
   }
 }

@@ -5,15 +5,30 @@
 // (Simulation.setGoal); this module only asks and shows. It looks things up in its own root.
 
 import { tagColour } from '../play/draw.js';
-import { fmt, verdictText } from '../play/measures.js';
-import { rangesInWords } from '../controls/labels.js';
+import { verdictText } from '../play/measures.js';
+import { errorWords } from '../controls/labels.js';
 
-/** A number from a field, or an error naming the field. */
-function number(input, name) {
+/** An error already in the locale's words (not the model's). */
+class Words extends Error {}
+
+/** A number from a field, or an error naming the field (its label's key `field`). */
+function number(i18n, input, field) {
   const text = input.value.trim();
   const v = text === '' ? NaN : Number(text);
-  if (!Number.isFinite(v)) throw new Error(`${name}: "${text}" is not a number`);
+  if (!Number.isFinite(v)) throw new Words(i18n.t('error.field', { field: i18n.t(field), value: text }));
   return v;
+}
+
+/** The model's lists' names and descriptions (courses, policies, configurations) by their id,
+ * the model's own words where the tables lack one. */
+const FAMILIES = {
+  course: (id, part) => `course.${id}.${part}`,
+  policy: (id, part) => `policy.${id}.${part}`,
+  config: (id, part) => `config.${id}.${part}`,
+};
+export function listWords(i18n, kind, item, part = 'name') {
+  const key = FAMILIES[kind](item.id, part);
+  return i18n.has(key) ? i18n.t(key) : item[part];
 }
 
 export class SteerPanel {
@@ -36,8 +51,9 @@ export class SteerPanel {
     this.defaults = {};
     this.notice ??= () => {};
 
-    for (const c of this.courses) this.$('steer-course').append(new Option(c.name, c.id));
-    for (const p of this.policies) this.$('steer-policy').append(new Option(p.name, p.id));
+    const i18n = this.i18n;
+    for (const c of this.courses) this.$('steer-course').append(new Option(listWords(i18n, 'course', c), c.id));
+    for (const p of this.policies) this.$('steer-policy').append(new Option(listWords(i18n, 'policy', p), p.id));
     this.defaults.policy = this.policies.some((p) => p.id === 'best') ? 'best' : this.policies[0].id;
     this.defaults.course = this.$('steer-course').value;
     this.$('steer-policy').value = this.defaults.policy;
@@ -65,9 +81,7 @@ export class SteerPanel {
     const c = this.courses.find((x) => x.id === this.$('steer-course').value);
     // The point course: the Goal tool makes a tap on the view the point (the model's own words
     // for it speak of a click, which the view takes only with that tool on).
-    this.$('steer-course-description').textContent = c.id === 'point'
-      ? 'A point: the one in the fields below, relative to the animal, or one tapped on the view with the Goal tool.'
-      : c.description;
+    this.$('steer-course-description').textContent = listWords(this.i18n, 'course', c, 'description');
     const radius = c.radius !== null && c.radius !== undefined;
     this.$('steer-radius-field').hidden = !radius;
     this.$('steer-radius').disabled = !radius;
@@ -79,7 +93,7 @@ export class SteerPanel {
 
   showPolicy() {
     const p = this.policies.find((x) => x.id === this.$('steer-policy').value);
-    this.$('steer-policy-description').textContent = p.description;
+    this.$('steer-policy-description').textContent = listWords(this.i18n, 'policy', p, 'description');
     // Fixed strategies keep the cruise speed (the comparison is of the strategy alone); the
     // paper's and the best policies may slow down for a sharp turn, as animals do.
     this.$('steer-adapt').checked = !p.id.startsWith('fixed:');
@@ -94,7 +108,7 @@ export class SteerPanel {
   common() {
     return {
       policy: this.$('steer-policy').value,
-      cruise: number(this.$('steer-cruise'), 'cruise propulsion'),
+      cruise: number(this.i18n, this.$('steer-cruise'), 'goal.cruise'),
       adaptSpeed: this.$('steer-adapt').checked,
     };
   }
@@ -106,17 +120,17 @@ export class SteerPanel {
       const goal = { course, ...this.common() };
       if (course === 'point') {
         // The form gives the point relative to the animal; the model wants world cm.
-        const ahead = number(this.$('steer-ahead'), 'distance ahead');
-        const left = number(this.$('steer-left'), 'distance to the left');
+        const ahead = number(this.i18n, this.$('steer-ahead'), 'goal.ahead');
+        const left = number(this.i18n, this.$('steer-left'), 'goal.left');
         const { x, y, yaw } = this.pose();
         goal.x = x + ahead * Math.cos(yaw) - left * Math.sin(yaw);
         goal.y = y + ahead * Math.sin(yaw) + left * Math.cos(yaw);
       } else if (!this.$('steer-radius').disabled) {
-        goal.radius = number(this.$('steer-radius'), 'radius');
+        goal.radius = number(this.i18n, this.$('steer-radius'), 'goal.radius');
       }
       this.setGoal(goal);
     } catch (e) {
-      this.error(e.message ?? String(e));
+      this.error(e);
     }
   }
 
@@ -127,18 +141,18 @@ export class SteerPanel {
       this.showCourse();
       this.setGoal({ course: 'point', x, y, ...this.common() });
     } catch (e) {
-      this.error(e.message ?? String(e));
+      this.error(e);
     }
   }
 
   setGoal(goal) {
     const sim = this.getSim();
-    if (sim.failed()) throw new Error('the model has fallen: reset it before giving it a goal');
+    if (sim.failed()) throw new Words(this.i18n.t('goal.fallen'));
     sim.setGoal(goal); // throws with the bad field, value and range; ends a schedule
     this.onStart();
     this.spec = goal;
     this.afterSet();
-    this.error('');
+    this.error(null);
     this.setUp(false);
     this.onActive(true);
   }
@@ -164,9 +178,16 @@ export class SteerPanel {
 
   /** The goal in words: "Circle of 10 cm radius, Best configuration, cruise 330 dyn". */
   summary(goal) {
-    const course = this.courses.find((c) => c.id === goal.course)?.name ?? goal.course;
-    const where = goal.course === 'point' ? ' (a point)' : goal.radius ? ` of ${goal.radius} cm radius` : '';
-    return `Following: ${course}${where}, ${this.policyName(goal.policy)}, cruise leg force ${goal.cruise} dyn${goal.adaptSpeed ? ', slowing for sharp turns' : ''}.`;
+    const i18n = this.i18n;
+    const c = this.courses.find((x) => x.id === goal.course);
+    return i18n.t('goal.summary', {
+      course: c ? listWords(i18n, 'course', c) : goal.course,
+      where: goal.course === 'point' ? 'point' : goal.radius ? 'radius' : 'none',
+      radius: i18n.qty(goal.radius ?? NaN, 1, 'cm', { trim: true }),
+      policy: this.policyName(goal.policy),
+      cruise: i18n.qty(goal.cruise, 0, 'dyn'),
+      adapt: goal.adaptSpeed ? 'yes' : 'no',
+    });
   }
 
   /** The model has (again) taken the goal in `spec`. */
@@ -205,12 +226,13 @@ export class SteerPanel {
     this.setUp(true);
   }
 
-  /** A goal that could not start: said in the panel and on the view, where a tap set it. */
-  error(message) {
-    const text = rangesInWords(message);
+  /** A goal that could not start (an Error, the model's or the page's; null: none): said in the
+   * panel and on the view, where a tap set it. */
+  error(e) {
+    const text = !e ? '' : e instanceof Words ? e.message : errorWords(this.i18n, e.message ?? e);
     this.$('steer-error').textContent = text;
     this.$('steer-error').hidden = !text;
-    if (text) this.notice(`No goal: ${text}.`);
+    if (text) this.notice(this.i18n.t('goal.none', { why: text }));
     else if (this.noticed) this.notice('');
     this.noticed = Boolean(text);
   }
@@ -227,12 +249,17 @@ export class SteerPanel {
     this.show(s);
     if (s && s.finished) {
       // A point has no path to follow, so no path error.
-      const errors = Number.isFinite(s.pathErrorRms) ? `: path error ${fmt(s.pathErrorRms, 2, 'cm')} RMS, ${fmt(s.pathErrorMax, 2, 'cm')} at most` : '';
-      const text = s.reached
-        ? `Goal reached in ${fmt(s.timeToGoal, 1, 's')} with ${this.policyName(s.policy)}${errors}. The sliders are yours again.`
-        : `The course ended after ${fmt(s.elapsed, 1, 's')} without reaching the goal (${(100 * s.progress).toFixed(0)} % done)${errors}. The sliders are yours again.`;
-      this.announce(text);
-      this.stop(s.reached ? `goal reached in ${fmt(s.timeToGoal, 1, 's')}` : 'the course ended before the goal');
+      const i18n = this.i18n;
+      const args = {
+        time: i18n.qty(s.reached ? s.timeToGoal : s.elapsed, 1, 's'),
+        policy: this.policyName(s.policy),
+        done: i18n.pct(s.progress),
+        path: Number.isFinite(s.pathErrorRms) ? 'yes' : 'no',
+        rms: i18n.qty(s.pathErrorRms, 2, 'cm'),
+        max: i18n.qty(s.pathErrorMax, 2, 'cm'),
+      };
+      this.announce(i18n.t(s.reached ? 'goal.reached' : 'goal.ended', args));
+      this.stop(s.reached ? i18n.t('goal.reachedShort', args) : i18n.t('goal.endedShort'));
     }
   }
 
@@ -241,13 +268,20 @@ export class SteerPanel {
     if (r.failure) return null;
     if (this.spec) {
       const s = this.getSim().steerStatus();
-      return s ? `To the goal, ${(100 * s.progress).toFixed(0)} %: ${s.configurationName}` : null;
+      return s ? this.i18n.t('goal.state', { done: this.i18n.pct(s.progress), config: this.configName(s) }) : null;
     }
-    return this.done ? `${verdictText(r)} (${this.done})` : null;
+    return this.done ? this.i18n.t('goal.after', { verdict: verdictText(this.i18n, r), done: this.done }) : null;
   }
 
   policyName(id) {
-    return this.policies.find((p) => p.id === id)?.name ?? id;
+    const p = this.policies.find((x) => x.id === id);
+    return p ? listWords(this.i18n, 'policy', p) : id;
+  }
+
+  /** What the controller uses now (a steer status's configuration, by its tag). */
+  configName(s) {
+    const c = this.configurations.find((x) => x.tag === s.tag);
+    return c ? listWords(this.i18n, 'config', c) : s.configurationName;
   }
 
   show(s) {
@@ -262,14 +296,15 @@ export class SteerPanel {
       const el = this.$(id);
       if (el.textContent !== text) el.textContent = text;
     };
-    set('steer-config', s.fell ? 'fell' : s.configurationName);
-    set('steer-curvature', fmt(s.desiredCurvature, 3, '/cm'));
+    const i18n = this.i18n;
+    set('steer-config', s.fell ? i18n.t('goal.fell') : this.configName(s));
+    set('steer-curvature', i18n.qty(s.desiredCurvature, 3, '/cm'));
     // Reached is all of the course, whatever share of its length was walked to get there.
-    set('steer-progress', s.reached ? 'reached' : `${(100 * s.progress).toFixed(0)} %`);
+    set('steer-progress', s.reached ? i18n.t('goal.reachedWord') : i18n.pct(s.progress));
     this.$('steer-progress-bar').value = s.reached ? 1 : s.progress;
-    set('steer-path-error', Number.isFinite(s.pathError) ? fmt(s.pathError, 2, 'cm') : 'no path (a point)');
-    set('steer-time', s.reached ? fmt(s.timeToGoal, 2, 's') : `– (${fmt(s.elapsed, 1, 's')} so far)`);
-    set('steer-path-rms', Number.isFinite(s.pathErrorRms) ? `${fmt(s.pathErrorRms, 2, 'cm')} / ${fmt(s.pathErrorMax, 2, 'cm')}` : 'no path (a point)');
+    set('steer-path-error', Number.isFinite(s.pathError) ? i18n.qty(s.pathError, 2, 'cm') : i18n.t('goal.noPath'));
+    set('steer-time', s.reached ? i18n.qty(s.timeToGoal, 2, 's') : i18n.t('goal.soFar', { time: i18n.qty(s.elapsed, 1, 's') }));
+    set('steer-path-rms', Number.isFinite(s.pathErrorRms) ? i18n.t('goal.rmsMax', { rms: i18n.qty(s.pathErrorRms, 2, 'cm'), max: i18n.qty(s.pathErrorMax, 2, 'cm') }) : i18n.t('goal.noPath'));
     for (const li of this.$('steer-legend').children) li.classList.toggle('now', Number(li.dataset.tag) === s.tag);
   }
 
@@ -284,7 +319,8 @@ export class SteerPanel {
       const key = document.createElement('span');
       key.className = c.tag === 0 ? 'swatch manual' : 'swatch';
       key.style.borderTopColor = tagColour(c.tag, contrast); // CSSOM, which the CSP allows
-      li.append(key, c.tag === 0 ? `${c.name} (dashed)` : c.name);
+      const name = listWords(this.i18n, 'config', c);
+      li.append(key, c.tag === 0 ? this.i18n.t('goal.dashed', { name }) : name);
       ul.append(li);
     }
   }
@@ -301,6 +337,6 @@ export class SteerPanel {
     this.showCourse();
     this.showPolicy();
     this.setCruiseDefault(this.propulsion());
-    this.error('');
+    this.error(null);
   }
 }

@@ -6,8 +6,8 @@
 // predict, sets the model up paused and, once it has run, says what it did.
 
 import { STEPS } from './steps.js';
-import { CONTROL_WORDS, TURNING } from '../controls/labels.js';
-import { fmt, radiusText, verdictText } from '../play/measures.js';
+import { TURNING } from '../controls/labels.js';
+import { radiusText, verdictText } from '../play/measures.js';
 
 /** A turn this much sharper than its rival (curvature ratio) reads as sharper. */
 const SHARPER = 1.05;
@@ -15,38 +15,43 @@ const UNITS = { propulsion: 'dyn', bending: 'rad', 'lateral-force': 'dyn', 'late
 const DIGITS = { propulsion: 0, bending: 2, 'lateral-force': 0, 'lateral-shift': 2, 'axial-shift': 2 };
 
 /** A control in words, as its slider shows it: "bend the body 0.50 rad left". */
-function controlText(name, v) {
-  if (name === 'axial-shift') return `paws landing ${fmt(v, DIGITS[name], UNITS[name])} further back`;
-  const side = TURNING.includes(name) && v !== 0 ? (v < 0 ? ' right' : ' left') : '';
-  return `${CONTROL_WORDS[name].label.toLowerCase()} ${fmt(Math.abs(v), DIGITS[name], UNITS[name])}${side}`;
+function controlText(i18n, name, v) {
+  const value = i18n.qty(name === 'axial-shift' ? v : Math.abs(v), DIGITS[name], UNITS[name]);
+  const side = !TURNING.includes(name) || v === 0 ? 'none' : v < 0 ? 'right' : 'left';
+  return i18n.t(`tour.control.${name}`, { value, side });
 }
 
 /** The turning controls that are on, in words (or "no turn"). */
-const turningText = (c) => TURNING.filter((n) => c[n] !== 0).map((n) => controlText(n, c[n])).join(', ') || 'no turn';
+const turningText = (i18n, c) => {
+  const on = TURNING.filter((n) => c[n] !== 0).map((n) => controlText(i18n, n, c[n]));
+  return on.length ? i18n.list(on) : i18n.t('tour.noTurn');
+};
 
-/** A readout's verdict, lower case, for a sentence (a fall's reason is on the view, once). */
-function said(r) {
-  if (r.failure) return 'fell';
-  const v = verdictText(r);
-  return v.charAt(0).toLowerCase() + v.slice(1);
+/** A readout's verdict, for a sentence (a fall's reason is on the view, once). */
+function said(i18n, r) {
+  return r.failure ? i18n.t('tour.fell') : verdictText(i18n, r);
 }
 
 const steadyTurn = (r) => !r.failure && r.state === 'turning';
 
-/** The comparison a step's claim makes, worded from the two readouts; and a key that changes
- * only when what it says changes (so the status line does not chatter). */
+/** The comparison a step's claim makes, judged from the two readouts: a key that changes only
+ * when what it says changes (so the status line does not chatter), and word(i18n), its words. */
 export function comparison(model, ghost) {
+  const as = (key, words) => ({ key, word: (i18n) => i18n.t(...words(i18n)) });
   if (!ghost) {
     const straight = !model.failure && model.state === 'straight';
-    return { key: model.state, text: straight ? `Measured: walking straight, curvature ${fmt(model.curvature, 3, '/cm')}.` : `Measured: the model is ${said(model)}, so it does not show the claim here.` };
+    return as(model.state, (i18n) => (straight
+      ? ['tour.measured.straight', { curvature: i18n.qty(model.curvature, 3, '/cm') }]
+      : ['tour.measured.noClaim', { state: said(i18n, model) }]));
   }
-  if (!steadyTurn(model)) return { key: `m:${model.state}`, text: `Measured: the model is ${said(model)}, so it does not show the claim here.` };
-  const mine = radiusText(model.radius);
-  if (!steadyTurn(ghost)) return { key: `g:${ghost.state}`, text: `Measured: the model turns steadily, radius ${mine}; the ghost is ${said(ghost)}.` };
+  if (!steadyTurn(model)) return as(`m:${model.state}`, (i18n) => ['tour.measured.noClaim', { state: said(i18n, model) }]);
+  if (!steadyTurn(ghost)) {
+    return as(`g:${ghost.state}`, (i18n) => ['tour.measured.ghostUnsteady', { radius: radiusText(i18n, model.radius), state: said(i18n, ghost) }]);
+  }
   // Worded once, when both are judged; the table under it shows their radii as they go on.
   const ratio = model.curvature / ghost.curvature;
-  if (ratio >= SHARPER) return { key: 'sharper', text: `Measured: the model turns ${ratio.toFixed(1)} times as sharply as the ghost (their radii below).` };
-  return { key: 'not', text: 'Measured: the ghost turns as sharply or more (their radii below): here the model does not show the claim.' };
+  if (ratio >= SHARPER) return as('sharper', (i18n) => ['tour.measured.sharper', { ratio: i18n.num(ratio, 1) }]);
+  return as('not', () => ['tour.measured.not', {}]);
 }
 
 /** What the model did in the prediction step: an option's id, or null when it did none of them
@@ -63,11 +68,12 @@ export class Tour {
    * @param {object} o presets (the model's list); show(controls, rival) puts the model in a
    *   regime from its settled gait, with a ghost of `rival` = {controls, label} or none;
    *   setUp(controls) puts it at its start, paused, with no ghost; measure(controls) -> the
-   *   readout of a settled run of those controls, off-screen; readouts() -> {model, ghost}
+   *   readout of a settled run of those controls, off-screen; readouts() -> {model, ghost};
+   *   i18n, the words (a step's are tour.ID.title, .claim, .look, .rival in the string tables)
    */
-  constructor(root, { presets, show, setUp, measure, readouts }) {
+  constructor(root, { presets, show, setUp, measure, readouts, i18n }) {
     this.$ = (id) => root.querySelector(`#${id}`);
-    Object.assign(this, { show, setUp, measure, readouts });
+    Object.assign(this, { show, setUp, measure, readouts, i18n });
     this.steps = STEPS.map((s) => {
       const preset = presets.find((p) => p.id === (s.preset ?? s.predict?.from));
       return preset ? { ...s, regime: preset } : null;
@@ -96,12 +102,17 @@ export class Tour {
     const s = this.step;
     this.shown = null;
     this.said = null;
-    this.$('tour-count').textContent = `Step ${this.i + 1} of ${this.steps.length}`;
-    this.$('tour-title').textContent = s.title;
-    const args = s.predict ? { from: s.regime.controls, controls: this.setUpControls(s) } : null;
-    this.$('tour-claim').textContent = typeof s.claim === 'function' ? s.claim(args) : s.claim;
-    this.$('tour-watch').textContent = `What to look for: ${typeof s.look === 'function' ? s.look(args) : s.look}`;
-    this.$('tour-show').textContent = s.predict ? 'Set it up' : 'Show me';
+    const i18n = this.i18n;
+    this.$('tour-count').textContent = i18n.t('tour.count', { n: this.i + 1, steps: this.steps.length });
+    this.$('tour-title').textContent = i18n.t(`tour.${s.id}.title`);
+    // The prediction's words name its preset's bend and the set-up's leg force.
+    const args = s.predict ? {
+      bending: i18n.qty(s.regime.controls.bending, 2, 'rad', { trim: true }),
+      propulsion: i18n.qty(this.setUpControls(s).propulsion, 0, 'dyn'),
+    } : {};
+    this.$('tour-claim').textContent = i18n.t(`tour.${s.id}.claim`, args);
+    this.$('tour-watch').textContent = i18n.t('tour.look', { look: i18n.t(`tour.${s.id}.look`, args) });
+    this.$('tour-show').textContent = i18n.t(s.predict ? 'tour.setUp' : 'tour.show');
     this.$('tour-result').textContent = '';
     this.$('tour-compare').hidden = true;
     this.$('tour-shared').textContent = '';
@@ -116,11 +127,11 @@ export class Tour {
     const list = this.$('tour-options');
     list.replaceChildren();
     if (!p) return;
-    this.$('tour-question').textContent = p.question;
+    this.$('tour-question').textContent = this.i18n.t('tour.predict.question');
     for (const o of p.options) {
       const label = document.createElement('label');
       const input = Object.assign(document.createElement('input'), { type: 'radio', name: 'tour-answer', value: o.id, id: `tour-answer-${o.id}` });
-      label.append(input, ` ${o.text}`);
+      label.append(input, ' ', this.i18n.t(`tour.predict.${o.id}`));
       list.append(label);
     }
   }
@@ -138,11 +149,11 @@ export class Tour {
       this.low = this.measure(s.regime.controls);
       this.setUp(controls);
       this.shown = s;
-      this.$('tour-result').textContent = 'Set up at its start and paused. Choose an answer, then press Play under the view.';
+      this.$('tour-result').textContent = this.i18n.t('tour.predict.setUp');
       this.table(controls, null);
       return;
     }
-    const rival = s.rival ? { controls: { ...s.regime.controls, ...s.rival.controls }, label: s.rival.label } : null;
+    const rival = s.rival ? { controls: { ...s.regime.controls, ...s.rival.controls }, label: this.i18n.t(`tour.${s.id}.rival`) } : null;
     this.show(s.regime.controls, rival);
     this.shown = s;
     this.table(s.regime.controls, rival?.controls ?? null);
@@ -154,21 +165,23 @@ export class Tour {
     this.$('tour-compare').hidden = false;
     this.$('tour-col-ghost').hidden = !ghost;
     for (const id of ['tour-ghost-speed', 'tour-ghost-radius']) this.$(id).hidden = !ghost;
-    this.$('tour-model-controls').textContent = turningText(model);
-    if (ghost) this.$('tour-ghost-controls').textContent = turningText(ghost);
-    const shared = ['propulsion', 'axial-shift'].map((n) => controlText(n, model[n])).join(', ');
-    this.$('tour-shared').textContent = `${ghost ? 'Both' : 'The model'}: ${shared}.`;
+    const i18n = this.i18n;
+    this.$('tour-model-controls').textContent = turningText(i18n, model);
+    if (ghost) this.$('tour-ghost-controls').textContent = turningText(i18n, ghost);
+    const shared = i18n.list(['propulsion', 'axial-shift'].map((n) => controlText(i18n, n, model[n])));
+    this.$('tour-shared').textContent = i18n.t('tour.shared', { who: ghost ? 'both' : 'model', controls: shared });
   }
 
   /** The measures of the model and the ghost, and the comparison in words (a few times a second). */
   update() {
     if (!this.shown) return;
     const { model, ghost } = this.readouts();
+    const i18n = this.i18n;
     // A radius for a steady turn only; otherwise what the gait is, in its words.
     const cells = (who, r) => {
       if (!r) return;
-      this.set(`tour-${who}-speed`, fmt(r.speed, 2, 'cm/s'));
-      this.set(`tour-${who}-radius`, r.failure ? '–' : r.state === 'turning' ? radiusText(r.radius) : r.state === 'straight' ? 'straight' : said(r));
+      this.set(`tour-${who}-speed`, i18n.qty(r.speed, 2, 'cm/s'));
+      this.set(`tour-${who}-radius`, r.failure ? '–' : r.state === 'turning' ? radiusText(i18n, r.radius) : r.state === 'straight' ? i18n.t('measure.straight') : said(i18n, r));
     };
     cells('model', model);
     const s = this.shown;
@@ -178,11 +191,11 @@ export class Tour {
       if (key && key !== this.said) {
         this.said = key;
         const chosen = s.predict.options.find((o) => o.id === this.answer());
-        let did = `It walked on, but ${said(model)}.`;
-        if (model.failure) did = `It tipped over after ${model.failure.time.toFixed(1)} s.`;
-        else if (got) did = `It turned steadily with radius ${radiusText(model.radius)}, against ${radiusText(this.low.radius)} at low speed: ${got === 'sharper' ? 'as sharply or more' : 'less sharply'}.`;
-        const verdict = chosen ? ` You predicted "${chosen.text}": ${chosen.id === got ? 'right' : 'the model did otherwise'}.` : '';
-        this.$('tour-result').textContent = `${did}${verdict}`;
+        let did = i18n.t('tour.did.unsteady', { state: said(i18n, model) });
+        if (model.failure) did = i18n.t('tour.did.fell', { time: i18n.qty(model.failure.time, 1, 's') });
+        else if (got) did = i18n.t('tour.did.turned', { radius: radiusText(i18n, model.radius), low: radiusText(i18n, this.low.radius), got });
+        const verdict = chosen ? i18n.t('tour.did.predicted', { answer: i18n.t(`tour.predict.${chosen.id}`), right: chosen.id === got ? 'yes' : 'no' }) : '';
+        this.$('tour-result').textContent = i18n.t('tour.did', { did, verdict });
       }
       return;
     }
@@ -190,7 +203,7 @@ export class Tour {
     const c = comparison(model, s.rival ? ghost : null);
     if (c.key !== this.said) {
       this.said = c.key;
-      this.$('tour-result').textContent = c.text;
+      this.$('tour-result').textContent = c.word(i18n);
     }
   }
 
