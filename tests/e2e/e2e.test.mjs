@@ -4,3 +4,4 @@ import './run.mjs';
 import './page.mjs';
 import './element.mjs';
 import './instrument.mjs';
+import './locales.mjs';

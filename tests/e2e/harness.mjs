@@ -72,8 +72,9 @@ export const isFavicon = (url) => {
  * collects requests to anywhere but the test server (they are aborted, never sent); `csp` the
  * page's Content-Security-Policy violations (read with cspViolations(page)).
  */
-export async function loadPage(query = '', { waitReady = true, viewport = LAPTOP, touch = false, clock = false, path: file = 'index.html' } = {}) {
-  const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch });
+export async function loadPage(query = '', { waitReady = true, viewport = LAPTOP, touch = false, clock = false, path: file = 'index.html', locale } = {}) {
+  // `locale`: the browser's language (navigator.languages), as a class's machine has it.
+  const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch, ...(locale ? { locale } : {}) });
   const errors = [];
   const requests = [];
   const offsite = [];

@@ -451,7 +451,7 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     // The axial shift keeps its share of the limb's reach D, the maxima are the cat's.
     const axial = Number(await page.inputValue('#fig-axial-shift'));
     assert.ok(axial > 3 && axial < 4, `axial shift ${axial} cm for the cat`);
-    assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 80000 dyn/);
+    assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 80,000 dyn/);
     assert.match(await text(page, 'fig-body-hint'), /^Table 1's mouse scaled to 4000 g \(allometric rule\): L [\d.]+, H [\d.]+, h [\d.]+ cm\.$/);
     const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift: axial });
     console.log(`figures: 10x10 cat panel: ${run.status}`);

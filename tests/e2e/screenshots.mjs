@@ -6,7 +6,9 @@
 // Serves QUADTURN_DIST (default <repo>/dist) on 127.0.0.1, drives /usr/bin/chromium, and for
 // each viewport and screen writes a PNG and prints document scrollHeight against innerHeight and
 // where the canvas, the sliders, the time controls and the measures are. With DOCS=1 it also
-// writes the README's pictures into docs/ at 1366 x 768.
+// writes the README's pictures into docs/ at 1366 x 768. LOCALE=de (or es, fr, zh-CN) takes
+// them in that language (the files are named with it); ONLY=projector-1024 keeps the viewports
+// whose name has it; FIGURE=1 computes a 10 x 10 panel on the Figures screen first.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -38,7 +40,9 @@ async function open(vp, query = '', { clock = false } = {}) {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.log(`pageerror: ${e.message}`));
   if (clock) await installClock(page);
-  await page.goto(`${base}index.html${query}`);
+  const locale = process.env.LOCALE;
+  const withLocale = locale ? (query.startsWith('?') ? `?locale=${locale}&${query.slice(1)}` : `?locale=${locale}${query}`) : query;
+  await page.goto(`${base}index.html${withLocale}`);
   await page.waitForFunction(() => document.body.dataset.ready === '1', null, { polling: 100 });
   return { page, context };
 }
@@ -165,6 +169,12 @@ try {
       if (projector && vp.touch) continue;
       for (const screen of SCREENS) {
         const { page, context } = await open(vp, `${projector ? '?projector=1' : ''}#${screen}`, { clock: true });
+        if (screen === 'figures' && process.env.FIGURE) {
+          await page.selectOption('#fig-resolution', '10');
+          await page.click('#fig-run');
+          await page.waitForFunction(() => !document.getElementById('fig-run').disabled && document.getElementById('fig-cancel').disabled && document.getElementById('fig-caption').textContent, null, { polling: 250, timeout: 120_000 });
+          await page.focus('#fig-heatmap');
+        }
         if (screen !== 'figures') {
           await page.evaluate(() => {
             const p = document.getElementById('preset');
@@ -174,7 +184,7 @@ try {
           await fastForward(page, 12);
         }
         const r = await fitReport(page);
-        const name = `${vp.name}${projector ? '-projector' : ''}-${screen}`;
+        const name = `${process.env.LOCALE ? `${process.env.LOCALE}-` : ''}${vp.name}${projector ? '-projector' : ''}-${screen}`;
         await page.screenshot({ path: path.join(OUT, `${name}.png`) });
         console.log(`${name}: ${JSON.stringify(r)}`);
         await context.close();

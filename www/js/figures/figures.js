@@ -6,15 +6,13 @@
 // Table 1's mouse (bodies(): the mouse scaled by mass, docs/SCALING.md), in their own units.
 
 import init, { strategies as strategyTable, bodies as bodyTable, panelPlan } from '../../pkg/quadturn.js';
-import { makeGrid, parseKind, cellControls, cellText, controlsText, describe, toCsv, fmt, short, digitsFor } from './sweep-grid.js';
+import { makeGrid, parseKind, cellControls, cellText, controlsText, describe, toCsv, short, digitsFor, strategyWords, bodyWords } from './sweep-grid.js';
 import { SweepPool, POOL_SIZE } from './sweep-pool.js';
 import { errorWords } from '../controls/labels.js';
 import { pageI18n } from '../i18n/i18n.js';
 import { Heatmap, curvatureRange, render, SHARED_SCALE, BAND_EDGES } from './heatmap.js';
 
 const $ = (id) => document.getElementById(id);
-const NO_CELL = 'No cell selected.';
-const MINUS = '\u2212';
 
 // The page's model instance (shared with main.js: init() returns the one instance) for the
 // strategies, the bodies and the panels' plans; the sweeps run in the workers' own instances.
@@ -70,13 +68,15 @@ function draw() {
     range: range(),
     highlight,
     contrast: contrast(),
-    placeholder: 'Choose a strategy and a grid, then press Compute.',
+    placeholder: i18n.t('fig.placeholder'),
+    i18n,
   });
 }
 
-/** The visible status line; `announce` also tells screen readers (progress would be too chatty). */
-function status(message, announce = true) {
-  const text = message;
+/** The visible status line (the message `key` with `args`); `announce` also tells screen
+ * readers (progress would be too chatty). */
+function status(key, args = {}, announce = true) {
+  const text = i18n.t(key, args);
   $('fig-status').textContent = text;
   if (announce) $('fig-announce').textContent = text;
 }
@@ -85,32 +85,31 @@ function status(message, announce = true) {
 function scaleText() {
   const r = range();
   if (!r) return '';
-  const top = fmt(r.hi, 2);
-  const span = r.diverging ? `${MINUS}${top} to +${top} /cm` : `0 to ${top} /cm`;
-  if (!r.shared) return ` Colour: steady turns only, this panel's own scale, ${span}.`;
-  return ` Colour: steady turns only, ${span}, the scale every panel of this body shares${r.widened ? ' (widened: a steady turn here lies beyond it)' : ''}.`;
+  const span = i18n.t(r.diverging ? 'fig.span.signed' : 'fig.span', { low: i18n.num(-r.hi, 2), high: i18n.num(r.hi, 2, { sign: r.diverging }) });
+  if (!r.shared) return i18n.t('fig.scale.own', { span });
+  return i18n.t('fig.scale.shared', { span, widened: r.widened ? 'yes' : 'no' });
 }
 
 /** The dashed lines in words: the paper's bands' edges (for another body, at the mouse's
  * Froude number). */
 function bandsText() {
   const g = state.grid;
-  const edges = g.bandEdges.map((v) => `${v}`).join(' and ');
-  return g.body ? ` Dashed: the paper's 5 and 15 cm/s for the mouse, at the same Froude number (${edges} cm/s).` : ' Dashed: the paper\'s 5 and 15 cm/s.';
+  const [low, high] = g.bandEdges.map((v) => i18n.num(v, 1, { trim: true }));
+  return i18n.t(g.body ? 'fig.bands.body' : 'fig.bands', { low, high });
 }
 
 function showCaption() {
-  const text = state.grid ? `${describe(state.grid, state.results)}${scaleText()}${bandsText()}` : '';
+  // Sentences one after the other, as the locale writes them (a space, or none in Chinese).
+  const text = state.grid ? [describe(i18n, state.grid, state.results), scaleText(), bandsText()].filter(Boolean)
+    .reduce((first, then) => i18n.t('common.sentences', { first, then })) : '';
   $('fig-caption').textContent = text;
-  $('fig-heatmap').setAttribute('aria-label', state.grid
-    ? `Heatmap of the curvature over speed and intensity: ${text}`
-    : 'Heatmap of the curvature over speed and intensity: nothing computed yet');
+  $('fig-heatmap').setAttribute('aria-label', state.grid ? i18n.t('fig.heatmap', { text }) : i18n.t('fig.heatmapEmpty'));
 }
 
 function showCell(cell) {
   $('fig-hover').textContent = cell && state.grid
-    ? cellText(state.grid, cell.col, cell.row, state.results[cell.col]?.[cell.row])
-    : NO_CELL;
+    ? cellText(i18n, state.grid, cell.col, cell.row, state.results[cell.col]?.[cell.row])
+    : i18n.t('fig.noCell');
 }
 
 function buttons() {
@@ -121,7 +120,8 @@ function buttons() {
 
 const seconds = () => (performance.now() - state.t0) / 1000;
 
-const fieldError = (field, message) => Object.assign(new Error(message), { field });
+/** An error of a form field, in words already (`words`). */
+const fieldError = (field, words) => Object.assign(new Error(words), { field, words });
 
 /** The form's values, checked (the model checks the axial shift for the body when it plans the
  * panel); throws naming the field. */
@@ -131,12 +131,12 @@ function readForm(bodies) {
   const body = bodies.find((b) => b.id === $('fig-body').value);
   const axialText = $('fig-axial-shift').value.trim();
   const axialShift = axialText === '' ? NaN : Number(axialText);
-  if (!Number.isFinite(axialShift)) throw fieldError('fig-axial-shift', `axial shift: enter a number of cm (0 to ${$('fig-axial-shift').max})`);
+  if (!Number.isFinite(axialShift)) throw fieldError('fig-axial-shift', i18n.t('fig.error.axial', { max: i18n.num(Number($('fig-axial-shift').max), 3, { trim: true }) }));
   let s = null;
   if (parseKind(kind)?.pair) {
     const sText = $('fig-s').value.trim();
     s = sText === '' ? NaN : Number(sText);
-    if (!(s >= 0 && s <= 1)) throw fieldError('fig-s', 's: enter a number from 0 to 1');
+    if (!(s >= 0 && s <= 1)) throw fieldError('fig-s', i18n.t('fig.error.s'));
   }
   // Table 1's mouse is the panels' default body: its requests (and CSV) are the CLI's own.
   return { kind, n, axialShift, s, ...(body && body.id !== MOUSE ? { body } : {}) };
@@ -153,10 +153,10 @@ async function compute() {
       grid = makeGrid(readForm(bodies), table);
     } catch (e) {
       // The model's own check of the axial shift for this body names the parameter.
-      throw e.field || !String(e.message ?? e).includes('axial-shift') ? e : fieldError('fig-axial-shift', e.message ?? String(e));
+      throw e.field || !String(e.message ?? e).includes('axial-shift') ? e : Object.assign(new Error(e.message ?? String(e)), { field: 'fig-axial-shift' });
     }
   } catch (e) {
-    status(`error: ${e.message ?? e}`);
+    status('fig.status.error', { why: e.words ?? errorWords(i18n, e.message ?? e) });
     if (e.field) {
       $(e.field).setAttribute('aria-invalid', 'true');
       $(e.field).focus();
@@ -177,7 +177,7 @@ async function compute() {
   const total = grid.n * grid.n;
   $('fig-progress').max = total;
   $('fig-progress').value = 0;
-  status(`0 / ${total} cells, ${state.workers} workers`);
+  status('fig.status.start', { total, workers: state.workers });
   announceSweep(true);
   buttons();
   showCaption();
@@ -189,7 +189,7 @@ async function compute() {
       state.results[col] = results;
       state.done += results.length;
       $('fig-progress').value = state.done;
-      status(`${state.done} / ${total} cells, ${seconds().toFixed(1)} s`, false);
+      status('fig.status.progress', { done: state.done, total, time: i18n.qty(seconds(), 1, 's') }, false);
       showCaption();
       buttons();
       drawSoon();
@@ -198,13 +198,13 @@ async function compute() {
     });
     if (run !== state.run) return;
     state.elapsed = seconds();
-    status(`done: ${total} cells in ${state.elapsed.toFixed(1)} s (${state.workers} workers)`);
+    status('fig.status.done', { total, time: i18n.qty(state.elapsed, 1, 's'), workers: state.workers });
   } catch (e) {
     if (run !== state.run) return; // stopped by Cancel or by a new run, which say so themselves
     state.elapsed = seconds();
     state.pool = null; // a failed pool's workers are gone
-    const where = Number.isInteger(e.col) ? `column ${e.col + 1} (propulsion ${fmt(grid.propulsion[e.col], 0)} dyn): ` : '';
-    status(`error: ${where}${e.message ?? e} (${state.done} / ${total} cells kept)`);
+    const where = Number.isInteger(e.col) ? i18n.t('fig.status.column', { n: e.col + 1, propulsion: i18n.qty(grid.propulsion[e.col], 0, 'dyn') }) : '';
+    status('fig.status.failed', { where, why: errorWords(i18n, e.message ?? e), done: state.done, total });
   } finally {
     if (run === state.run) {
       state.running = false;
@@ -232,16 +232,19 @@ function cancel() {
   const hadFocus = document.activeElement === $('fig-cancel');
   if (!stop()) return;
   const total = state.grid.n * state.grid.n;
-  status(`cancelled: ${state.done} / ${total} cells kept (${state.elapsed.toFixed(1)} s)`);
+  status('fig.status.cancelled', { done: state.done, total, time: i18n.qty(state.elapsed, 1, 's') });
   if (hadFocus) $('fig-run').focus(); // the Cancel button is disabled now
 }
 
 /** What the figure says of a cell before anyone watches it: that it fell, or made no steady
  * turn; '' for a steady turn. */
 function warning(r) {
-  if (!r) return 'This cell is not computed yet. ';
-  if (!r.stable) return `This cell fell in the protocol${Number.isFinite(r.failureTime) ? ` at t = ${fmt(r.failureTime, 1, 's')}` : ''}: the model will fall. `;
-  if (!r.steady) return 'This cell stood but made no steady turn: the model will not turn steadily. ';
+  if (!r) return i18n.t('fig.warn.notComputed');
+  if (!r.stable) {
+    const timed = Number.isFinite(r.failureTime);
+    return i18n.t('fig.warn.fell', { timed: timed ? 'yes' : 'no', time: timed ? i18n.qty(r.failureTime, 1, 's') : '' });
+  }
+  if (!r.steady) return i18n.t('fig.warn.unsteady');
   return '';
 }
 let loadedWarning = '';
@@ -250,8 +253,11 @@ let loadedWarning = '';
 document.addEventListener('quadturn-loaded', (e) => {
   if (!state.grid) return;
   const c = e.detail;
-  const parts = [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`, ...state.grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}`)];
-  $('fig-loaded').textContent = `${loadedWarning}Loaded into the model, on the sliders' steps: ${parts.join(' · ')}.`;
+  const parts = [
+    i18n.t('fig.propulsion', { value: i18n.qty(c.propulsion, 0, 'dyn') }),
+    ...state.grid.strategies.map((st) => i18n.t('fig.magnitude', { strategy: strategyWords(i18n, st, true), value: i18n.qty(c[st.name], digitsFor(st.unit), st.unit), side: 'none' })),
+  ];
+  $('fig-loaded').textContent = i18n.t('fig.loadedSteps', { warning: loadedWarning, controls: parts.join(' · ') });
 });
 
 /** Load a cell's parameters into the live model (main.js listens). */
@@ -259,17 +265,17 @@ function load(cell) {
   if (!state.grid || !cell) return;
   if (state.grid.body) {
     // The live model walks Table 1's mouse only: another body's cell is read, not loaded.
-    $('fig-loaded').textContent = `Not loaded: the live model walks the mouse of Table 1, not the ${state.grid.body.mass} g body.`;
+    $('fig-loaded').textContent = i18n.t('fig.notLoaded', { mass: i18n.qty(state.grid.body.mass, 0, 'g') });
     $('fig-watch').hidden = true;
     return;
   }
   const detail = cellControls(state.grid, cell.col, cell.row);
   const r = state.results[cell.col]?.[cell.row];
   loadedWarning = warning(r);
-  $('fig-loaded').textContent = `${loadedWarning}Loaded into the model: ${controlsText(state.grid, cell.col, cell.row)}.`;
+  $('fig-loaded').textContent = i18n.t('fig.loaded', { warning: loadedWarning, controls: controlsText(i18n, state.grid, cell.col, cell.row) });
   // main.js answers with 'quadturn-loaded' and what the sliders took (they snap to their steps).
   document.dispatchEvent(new CustomEvent('quadturn-load', { detail }));
-  $('fig-watch').textContent = !r || r.steady ? 'Watch it walk' : r.stable ? 'Watch it walk (no steady turn)' : 'Watch it fall';
+  $('fig-watch').textContent = i18n.t(!r || r.steady ? 'fig.watch' : r.stable ? 'fig.watchUnsteady' : 'fig.watchFall');
   $('fig-watch').hidden = false;
 }
 
@@ -320,12 +326,12 @@ function exportPng() {
   const ctx = c.getContext('2d');
   const font = contrast() ? 18 : 14;
   ctx.font = `${font}px system-ui, sans-serif`;
-  const caption = `quadturn sweep: ${describe(state.grid, state.results)}`;
+  const caption = i18n.t('fig.pngCaption', { describe: describe(i18n, state.grid, state.results) });
   const lines = wrap(ctx, caption, w - 24);
   const extra = Math.ceil(lines.length * font * 1.35 + 14);
   c.width = Math.round(w * dpr);
   c.height = Math.round((h + extra) * dpr);
-  const view = { grid: state.grid, results: state.results, range: range(), highlight: null, contrast: contrast() };
+  const view = { grid: state.grid, results: state.results, range: range(), highlight: null, contrast: contrast(), i18n };
   render(ctx, w, h + extra, dpr, { ...view, grid: null, placeholder: '' }); // the background all over
   render(ctx, w, h, dpr, view);
   ctx.font = `${font}px system-ui, sans-serif`;
@@ -335,7 +341,7 @@ function exportPng() {
   lines.forEach((line, i) => ctx.fillText(line, 12, h + 6 + i * font * 1.35));
   c.toBlob((blob) => {
     if (blob) download(blob, `${fileStem()}.png`);
-    else status('error: the browser could not encode the PNG');
+    else status('fig.status.png');
   }, 'image/png');
 }
 
@@ -374,22 +380,23 @@ function bodyChanged(bodies, table) {
   const { maxima } = panelPlan({ kind: 'bending', n: 2, axialShift: 0, ...(body.id !== MOUSE ? { mass: body.mass } : {}) });
   for (const option of $('fig-kind').querySelectorAll('optgroup:first-child option')) {
     const st = table.find((t) => t.name === option.value);
-    option.textContent = `${st.title} (0 to ${short(maxima[st.name], digitsFor(st.unit))} ${st.unit})`;
+    option.textContent = i18n.t('fig.kind.option', { strategy: strategyWords(i18n, st), max: i18n.qty(maxima[st.name], digitsFor(st.unit), st.unit, { trim: true }) });
   }
   const mouseBody = body.id === MOUSE;
   $('fig-axial-hint').textContent = mouseBody
-    ? "The paper's: 0 (Fig. 5); 1 cm for bending and lateral force, 0.4 cm for lateral shift (Fig. 7)."
-    : `The paper's, scaled to this body's reach: 0 (Fig. 5); ${short(reach)} cm for bending and lateral force, ${short(0.4 * reach)} cm for lateral shift (Fig. 7).`;
+    ? i18n.t('fig.axialHint')
+    : i18n.t('fig.axialHint.body', { force: i18n.qty(reach, 2, 'cm', { trim: true }), shift: i18n.qty(0.4 * reach, 2, 'cm', { trim: true }) });
   $('fig-body-hint').hidden = mouseBody;
-  $('fig-keys').textContent = mouseBody
-    ? 'Point at or tap a cell, or use the arrow keys on the map, to read it; click, tap or press Enter to load it into the model.'
-    : "Point at or tap a cell, or use the arrow keys on the map, to read it. The live model walks Table 1's mouse, so this body's cells are read, not loaded.";
+  $('fig-keys').textContent = i18n.t(mouseBody ? 'fig.keys' : 'fig.keys.body');
   const b = body.body;
-  $('fig-body-hint').textContent = mouseBody ? '' : `Table 1's mouse scaled to ${body.mass} g (${body.rule} rule): L ${short(b.length, 1)}, H ${short(b.height, 1)}, h ${short(b.halfWidth, 1)} cm.`;
+  $('fig-body-hint').textContent = mouseBody ? '' : i18n.t('fig.bodyHint', {
+    mass: i18n.qty(body.mass, 0, 'g'), rule: i18n.t(`fig.rule.${body.rule === 'allometric' ? 'allometric' : 'other'}`),
+    L: i18n.num(b.length, 1, { trim: true }), H: i18n.num(b.height, 1, { trim: true }), h: i18n.qty(b.halfWidth, 1, 'cm', { trim: true }),
+  });
 }
 ready.then(({ bodies, table }) => {
   const select = $('fig-body');
-  select.replaceChildren(...bodies.map((b) => new Option(b.name, b.id, b.id === MOUSE, b.id === MOUSE)));
+  select.replaceChildren(...bodies.map((b) => new Option(bodyWords(i18n, b), b.id, b.id === MOUSE, b.id === MOUSE)));
   select.addEventListener('change', () => bodyChanged(bodies, table));
   bodyChanged(bodies, table);
   // Reset all (main.js): the form as the markup has it (Table 1's mouse), nothing computed, so
@@ -406,7 +413,7 @@ ready.then(({ bodies, table }) => {
     $('fig-loaded').textContent = '';
     $('fig-watch').hidden = true;
     loadedWarning = '';
-    status('Not run yet.', false);
+    status('fig.status.notRun', {}, false);
     showCaption();
     showCell(null);
     buttons();
@@ -490,6 +497,6 @@ showCaption();
 buttons();
 draw();
 ready.then(
-  () => status('Not run yet.'),
-  (e) => status(`error: the model could not start (${e.message ?? e})`),
+  () => status('fig.status.notRun'),
+  (e) => status('fig.status.noModel', { why: String(e.message ?? e) }),
 );

@@ -11,7 +11,6 @@ import { PALETTE } from '../play/draw.js';
 import { viridis, diverging, rgb } from './colormap.js';
 import { intensityLabel } from './sweep-grid.js';
 
-const MINUS = '\u2212';
 const LOOK = {
   normal: { font: 14, fell: '#ffffff', hatch: '#555555', hatchWidth: 1.5, highlight: '#e07800', halo: '#ffffff', unsteady: '#c8c8cc', dot: '#1d1d1f', band: '#1d1d1f' },
   contrast: { font: 18, fell: '#3a3a3a', hatch: '#ffffff', hatchWidth: 2, highlight: '#00e5ff', halo: '#000000', unsteady: '#6e6e6e', dot: '#ffffff', band: '#ffffff' },
@@ -39,10 +38,12 @@ export function niceTicks(lo, hi, count) {
   return { step, ticks };
 }
 
-function tickText(v, step, signed = false) {
-  const s = v.toFixed(Math.max(0, -Math.floor(Math.log10(step) + 1e-9)));
-  if (Number(s) === 0) return s.replace(/^-/, '');
-  return s.startsWith('-') ? s.replace(/^-/, MINUS) : `${signed ? '+' : ''}${s}`;
+/** The decimals a tick of this step needs. */
+const tickDigits = (step) => Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+
+/** A tick's number, the locale's way, with the step's decimals (and a + above 0 if signed). */
+function tickText(i18n, v, step, signed = false) {
+  return i18n.num(v, tickDigits(step), { sign: signed });
 }
 
 /** Is this cell a steady turn with a curvature (the one kind drawn in colour)? */
@@ -85,7 +86,7 @@ export function curvatureColour(k, range) {
 
 /**
  * Draw the panel on ctx over w × h CSS px (dpr device px each). view: {grid, results, range,
- * highlight: {col, row} | null, contrast, placeholder}. Returns the plot area {x, y, w, h, n}
+ * highlight: {col, row} | null, contrast, placeholder, i18n (the words, js/i18n)}. Returns the plot area {x, y, w, h, n}
  * in CSS px and the speed ticks labelled, or null when there is no grid.
  */
 export function render(ctx, w, h, dpr, view) {
@@ -114,14 +115,16 @@ export function render(ctx, w, h, dpr, view) {
   const ph = Math.max(20, h - top - bottom);
   const yMax = grid.intensity[n - 1];
   const yTicks = niceTicks(0, yMax, Math.max(2, Math.min(8, Math.round(ph / (f * 4)))));
-  const yLabels = yTicks.ticks.map((v) => tickText(v, yTicks.step));
+  const i18n = view.i18n;
+  const yLabels = yTicks.ticks.map((v) => tickText(i18n, v, yTicks.step));
   const yLabelW = Math.max(...yLabels.map((s) => ctx.measureText(s).width));
   const left = Math.ceil(6 + f * 1.3 + 8 + yLabelW + 8);
   const barH = Math.max(20, ph - f * 3.4);
   const cTicks = range ? niceTicks(range.lo, range.hi, Math.max(2, Math.min(8, Math.round(barH / (f * 3))))) : null;
   const signed = Boolean(grid.opposed); // the net turn goes either way: signs on the bar
-  const cLabels = cTicks ? cTicks.ticks.map((v) => tickText(v, cTicks.step, signed)) : [];
-  const cLabelW = Math.max(ctx.measureText('not steady').width, ...cLabels.map((s) => ctx.measureText(s).width));
+  const cLabels = cTicks ? cTicks.ticks.map((v) => tickText(i18n, v, cTicks.step, signed)) : [];
+  const words = { fell: i18n.t('fig.key.fell'), unsteady: i18n.t('fig.key.unsteady') };
+  const cLabelW = Math.max(ctx.measureText(words.fell).width, ctx.measureText(words.unsteady).width, ...cLabels.map((s) => ctx.measureText(s).width));
   const barW = 16;
   const right = Math.ceil(18 + barW + 8 + cLabelW + 10 + f * 1.3);
   const pw = Math.max(20, w - left - right);
@@ -187,7 +190,7 @@ export function render(ctx, w, h, dpr, view) {
   // The paper's band edges, at any width: dashed lines across the map, and their ticks first;
   // the round ticks where their labels do not run into them.
   const edges = (grid.bandEdges ?? []).filter((v) => v > vLo && v < vHi);
-  const labelW = (v, step) => ctx.measureText(tickText(v, step)).width;
+  const labelW = (v, step) => ctx.measureText(tickText(i18n, v, step)).width;
   const placed = edges.map((v) => ({ v, x: snap(xOf(v / grid.speedPerDyn)), step: Number.isInteger(v) ? 1 : 0.1 }));
   for (const v of xTicks.ticks) {
     const x = snap(xOf(v / grid.speedPerDyn));
@@ -213,9 +216,15 @@ export function render(ctx, w, h, dpr, view) {
   ctx.textAlign = 'center';
   for (const p of placed) {
     ctx.fillRect(p.x - 0.5, top + ph, 1, 6);
-    ctx.fillText(tickText(p.v, p.step), p.x, top + ph + 8 + f * 0.6);
+    ctx.fillText(tickText(i18n, p.v, p.step), p.x, top + ph + 8 + f * 0.6);
   }
-  ctx.fillText(`speed (cm/s), ≈ ${Number(grid.speedPerDyn.toPrecision(3))} × propulsion (dyn)`, left + pw / 2, top + ph + 12 + f * 2.1);
+  // An axis's title centred on its axis, moved inside the canvas where a language's is longer.
+  const centred = (text, at, length) => {
+    const half = ctx.measureText(text).width / 2 + 4;
+    return half * 2 >= length ? length / 2 : Math.min(Math.max(at, half), length - half);
+  };
+  const speedTitle = i18n.t('fig.axis.speed', { perDyn: i18n.num(Number(grid.speedPerDyn.toPrecision(3)), 6, { trim: true }) });
+  ctx.fillText(speedTitle, centred(speedTitle, left + pw / 2, w), top + ph + 12 + f * 2.1);
 
   // y: intensity in the strategy's unit, or t.
   const dy = yMax / (n - 1);
@@ -230,7 +239,7 @@ export function render(ctx, w, h, dpr, view) {
   ctx.translate(6 + f * 0.6, top + ph / 2);
   ctx.rotate(-Math.PI / 2);
   ctx.textAlign = 'center';
-  ctx.fillText(intensityLabel(grid), 0, 0);
+  ctx.fillText(intensityLabel(i18n, grid), 0, 0);
   ctx.restore();
 
   // The colour bar, and the key for cells where the model fell.
@@ -261,7 +270,7 @@ export function render(ctx, w, h, dpr, view) {
   ctx.strokeStyle = P.text;
   ctx.strokeRect(bx - 0.5, ky - 0.5, barW + 1, f * 1.2 + 1);
   ctx.fillStyle = P.text;
-  ctx.fillText('fell', bx + barW + 8, ky + f * 0.6);
+  ctx.fillText(words.fell, bx + barW + 8, ky + f * 0.6);
   ctx.fillStyle = L.unsteady;
   ctx.fillRect(bx, ky + f * 1.6, barW, f * 1.2);
   ctx.strokeRect(bx - 0.5, ky + f * 1.6 - 0.5, barW + 1, f * 1.2 + 1);
@@ -270,12 +279,13 @@ export function render(ctx, w, h, dpr, view) {
   ctx.arc(bx + barW / 2, ky + f * 2.2, Math.max(2, f * 0.22), 0, 2 * Math.PI);
   ctx.fill();
   ctx.fillStyle = P.text;
-  ctx.fillText('not steady', bx + barW + 8, ky + f * 2.2);
+  ctx.fillText(words.unsteady, bx + barW + 8, ky + f * 2.2);
   ctx.save();
-  ctx.translate(w - 6 - f * 0.6, top + barH / 2);
+  const curvatureTitle = i18n.t(signed ? 'fig.axis.signed' : 'fig.axis.curvature');
+  ctx.translate(w - 6 - f * 0.6, centred(curvatureTitle, top + barH / 2, h));
   ctx.rotate(Math.PI / 2);
   ctx.textAlign = 'center';
-  ctx.fillText(signed ? `curvature (1/cm): red + left, blue ${MINUS} right` : 'curvature (1/cm), + = left', 0, 0);
+  ctx.fillText(curvatureTitle, 0, 0);
   ctx.restore();
 
   // The highlighted cell: a thick ring with a halo, visible on any colour.
@@ -289,7 +299,7 @@ export function render(ctx, w, h, dpr, view) {
     ctx.strokeRect(x - 1.5, y - 1.5, cwPx + 3, chPx + 3);
     ctx.lineWidth = 1;
   }
-  return { x: left, y: top, w: pw, h: ph, n, ticks: placed.map((p) => tickText(p.v, p.step)).sort((a, b) => a - b) };
+  return { x: left, y: top, w: pw, h: ph, n, ticks: placed.map((p) => p.v.toFixed(tickDigits(p.step))).sort((a, b) => a - b) };
 }
 
 const patterns = new WeakMap(); // ctx -> {key, pattern}

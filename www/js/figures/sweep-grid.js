@@ -3,21 +3,11 @@
 // grid itself is the model's (panelPlan: the cells of `quadturn figures`' panels, index for
 // index), computed column by column (panelColumn: cells that share propulsion and axial shift,
 // one warm-up each); its CSV is the CLI's (panelCsv). Here: texts that say what a grid and a
-// cell are.
+// cell are, in the words of an I18n (js/i18n) and its numbers.
 
 import { panelPlan, panelCsv } from '../../pkg/quadturn.js';
 
 export const STRATEGY_NAMES = ['bending', 'lateral-force', 'lateral-shift'];
-
-const MINUS = '\u2212';
-
-/** A number for people: fixed digits, a real minus sign, "–" for none. */
-export function fmt(x, digits, unit = '') {
-  if (x === null || x === undefined || !Number.isFinite(x)) return '–';
-  const s = x.toFixed(digits);
-  const t = s.startsWith('-') && Number(s) !== 0 ? MINUS + s.slice(1) : s.replace(/^-/, '');
-  return unit ? `${t} ${unit}` : t;
-}
 
 /** A short number: at most `digits` decimals, trailing zeros dropped (1, 0.4, 0.25). */
 export function short(x, digits = 2) {
@@ -73,26 +63,41 @@ export function toCsv(grid, results) {
   return panelCsv(grid.request, rows);
 }
 
+/** A strategy's name (strategy.NAME.title, Title case, or .inline, inside a sentence); the
+ * model's title where the tables lack it. */
+export function strategyWords(i18n, st, inline = false) {
+  const key = STRATEGY_WORDS[st.name]?.[inline ? 1 : 0];
+  return key ? i18n.t(key) : st.title;
+}
+const STRATEGY_WORDS = Object.fromEntries(STRATEGY_NAMES.map((n) => [n, [`strategy.${n}.title`, `strategy.${n}.inline`]]));
+
 /** "Lateral force", "Body bending + lateral force" or "Lateral force against lateral shift". */
-export function kindTitle(grid) {
+export function kindTitle(i18n, grid) {
   const [a, b] = grid.strategies;
-  if (!b) return a.title;
-  return `${a.title} ${grid.opposed ? 'against' : '+'} ${b.title.toLowerCase()}`;
+  if (!b) return strategyWords(i18n, a);
+  return i18n.t('fig.kindTitle', { first: strategyWords(i18n, a), second: strategyWords(i18n, b, true), opposed: grid.opposed ? 'yes' : 'no' });
 }
 
 /** Which way a signed control or curvature turns: positive is left (the model's convention). */
 export function side(x) {
-  return x > 0 ? 'left' : x < 0 ? 'right' : '';
+  return x > 0 ? 'left' : x < 0 ? 'right' : 'none';
 }
 
 /** The y axis: the strategy's magnitude in its unit, or t for a pair. */
-export function intensityLabel(grid) {
+export function intensityLabel(i18n, grid) {
   const a = grid.strategies[0];
-  return grid.pair ? 't (share of both maxima)' : `${a.title.toLowerCase()} (${a.unit})`;
+  return grid.pair ? i18n.t('fig.axis.t') : i18n.t('fig.axis.intensity', { strategy: strategyWords(i18n, a, true), unit: a.unit });
 }
 
+/** A body's name (body.ID), the model's where the tables lack it. */
+export function bodyWords(i18n, body) {
+  const key = BODY_WORDS[body.id];
+  return key && i18n.has(key) ? i18n.t(key) : body.name;
+}
+const BODY_WORDS = Object.fromEntries(['shrew', 'mouse', 'rat', 'guinea-pig', 'cat'].map((id) => [id, `body.${id}`]));
+
 /** One line saying what was run and how much of it stood up. */
-export function describe(grid, results) {
+export function describe(i18n, grid, results) {
   let computed = 0;
   let stable = 0;
   for (const column of results) {
@@ -102,66 +107,71 @@ export function describe(grid, results) {
   }
   const total = grid.n * grid.n;
   // Each maximum as the strategy select shows it (the body's, to its unit's digits).
-  const [a, b] = grid.strategies.map((st) => ({ ...st, max: short(st.max, digitsFor(st.unit)) }));
+  const [a, b] = grid.strategies.map((st) => ({ ...st, max: i18n.num(st.max, digitsFor(st.unit), { trim: true }) }));
   const [p0, p1] = [grid.propulsion[0], grid.propulsion[grid.propulsion.length - 1]];
-  let what = `${a.title}, 0 to ${a.max} ${a.unit}`;
-  if (grid.opposed) {
-    what = `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = +t·s·${a.max} ${a.unit}, toward the left; `
-      + `${b.title.toLowerCase()} = ${MINUS}t·(1−s)·${b.max} ${b.unit}, toward the right; curvature + left, ${MINUS} right)`;
-  } else if (grid.pair) {
-    what = `${kindTitle(grid)} at s = ${short(grid.s)} (${a.title.toLowerCase()} = t·s·${a.max} ${a.unit}, ${b.title.toLowerCase()} = t·(1−s)·${b.max} ${b.unit})`;
-  }
-  const speeds = `${fmt(p0 * grid.speedPerDyn, 1)}–${fmt(p1 * grid.speedPerDyn, 1)} cm/s`;
-  const count = computed === total
-    ? `${stable} of ${total} cells stable`
-    : `${computed} of ${total} cells computed, ${stable} stable`;
-  const on = grid.body ? ` on a body of ${grid.body.mass} g (Table 1's mouse scaled by the ${grid.body.rule} rule)` : '';
-  return `${what}${on}; axial shift ${short(grid.axialShift)} cm; ${grid.n} × ${grid.n} grid, propulsion ${short(p0, 0)}–${short(p1, 0)} dyn (≈ ${speeds}); ${count}.`;
+  const args = {
+    title: kindTitle(i18n, grid), s: i18n.num(grid.s ?? NaN, 2, { trim: true }),
+    first: strategyWords(i18n, a), a: strategyWords(i18n, a, true), aMax: `${a.max} ${a.unit}`,
+  };
+  if (b) Object.assign(args, { b: strategyWords(i18n, b, true), bMax: `${b.max} ${b.unit}` });
+  const what = i18n.t(grid.opposed ? 'fig.what.opposed' : grid.pair ? 'fig.what.pair' : 'fig.what.one', args);
+  const on = grid.body ? i18n.t('fig.on', { mass: i18n.qty(grid.body.mass, 0, 'g'), rule: i18n.t(`fig.rule.${grid.body.rule === 'allometric' ? 'allometric' : 'other'}`) }) : '';
+  return i18n.t('fig.describe', {
+    what, on,
+    axialShift: i18n.qty(grid.axialShift, 2, 'cm', { trim: true }),
+    n: grid.n,
+    p0: i18n.num(p0, 0), p1: i18n.qty(p1, 0, 'dyn'),
+    v0: i18n.num(p0 * grid.speedPerDyn, 1), v1: i18n.qty(p1 * grid.speedPerDyn, 1, 'cm/s'),
+    count: i18n.t(computed === total ? 'fig.count.all' : 'fig.count.some', { stable, computed, total }),
+  });
 }
 
 /** Why a stable cell is no steady turn (docs/MODEL.md point 13), in words. */
-function whyNotSteady(r) {
-  if (!r.gaitLocked) return 'its limbs do not step 1:1';
-  if (!r.straightBaseline) return 'its straight walk at this speed is not a straight 1:1 walk';
-  return 'its curvature wanders stride to stride';
+function whyNotSteady(i18n, r) {
+  if (!r.gaitLocked) return i18n.t('fig.why.notLocked');
+  if (!r.straightBaseline) return i18n.t('fig.why.baseline');
+  return i18n.t('fig.why.wandering');
 }
 
 /** A cell's controls in words: [propulsion, the strategies' magnitudes]. */
-function controlParts(grid, col, row) {
+function controlParts(i18n, grid, col, row) {
   const c = cellControls(grid, col, row);
   // Opposed, each magnitude says its side too: the sign is the point of the configuration.
-  const towards = (v) => (grid.opposed && side(v) ? ` ${side(v)}` : '');
-  const magnitudes = grid.strategies.map((st) => `${st.title.toLowerCase()} ${fmt(c[st.name], digitsFor(st.unit), st.unit)}${towards(c[st.name])}`);
-  return [`propulsion ${fmt(c.propulsion, 0, 'dyn')}`, grid.pair ? `t ${fmt(grid.intensity[row], 3)} (${magnitudes.join(', ')})` : magnitudes[0]];
+  const magnitudes = grid.strategies.map((st) => i18n.t('fig.magnitude', {
+    strategy: strategyWords(i18n, st, true), value: i18n.qty(c[st.name], digitsFor(st.unit), st.unit), side: grid.opposed ? side(c[st.name]) : 'none',
+  }));
+  const propulsion = i18n.t('fig.propulsion', { value: i18n.qty(c.propulsion, 0, 'dyn') });
+  return [propulsion, grid.pair ? i18n.t('fig.pairMagnitudes', { t: i18n.num(grid.intensity[row], 3), magnitudes: i18n.list(magnitudes) }) : magnitudes[0]];
 }
 
 /** What a loaded cell sets: "propulsion 1058 dyn · lateral force 222 dyn". */
-export function controlsText(grid, col, row) {
-  return controlParts(grid, col, row).join(' · ');
+export function controlsText(i18n, grid, col, row) {
+  return controlParts(i18n, grid, col, row).join(' · ');
 }
 
 /** The readout for one cell: its parameters and what the model did there. */
-export function cellText(grid, col, row, result) {
-  const [propulsion, magnitudes] = controlParts(grid, col, row);
+export function cellText(i18n, grid, col, row, result) {
+  const [propulsion, magnitudes] = controlParts(i18n, grid, col, row);
   const parts = [propulsion];
-  if (result?.stable && Number.isFinite(result.speed)) parts.push(`speed ${fmt(result.speed, 2, 'cm/s')} (measured)`);
-  else parts.push(`speed ≈ ${fmt(grid.propulsion[col] * grid.speedPerDyn, 1, 'cm/s')} (${Number(grid.speedPerDyn.toPrecision(3))} × propulsion)`);
+  if (result?.stable && Number.isFinite(result.speed)) parts.push(i18n.t('fig.cell.speed', { speed: i18n.qty(result.speed, 2, 'cm/s') }));
+  else parts.push(i18n.t('fig.cell.speedEstimate', { speed: i18n.qty(grid.propulsion[col] * grid.speedPerDyn, 1, 'cm/s'), perDyn: i18n.num(Number(grid.speedPerDyn.toPrecision(3)), 6, { trim: true }) }));
   parts.push(magnitudes);
   if (!result) {
-    parts.push('curvature not computed yet');
+    parts.push(i18n.t('fig.cell.notComputed'));
   } else if (result.stable && result.steady) {
     const k = result.curvature;
-    const radius = Number.isFinite(k) && Math.abs(k) > 1e-3 ? `, radius ${fmt(1 / Math.abs(k), 1, 'cm')}` : '';
+    const radius = Number.isFinite(k) && Math.abs(k) > 1e-3 ? i18n.qty(1 / Math.abs(k), 1, 'cm') : null;
     // No side for a curvature that shows as 0.0000.
-    const turn = Number.isFinite(k) && Number(k.toFixed(4)) !== 0 ? ` (${side(k)} turn)` : '';
-    parts.push(`curvature ${fmt(k, 4, '1/cm')}${turn}${radius}`, 'a steady turn');
+    const turn = Number.isFinite(k) && Number(k.toFixed(4)) !== 0 ? side(k) : 'none';
+    parts.push(i18n.t('fig.cell.curvature', { curvature: i18n.qty(k, 4, '1/cm'), turn, radius: radius ?? '', hasRadius: radius ? 'yes' : 'no' }), i18n.t('fig.cell.steady'));
   } else if (result.stable) {
     // Its mean curvature is no turn's: said as measured, with no side and no radius.
-    parts.push(`mean curvature ${fmt(result.curvature, 4, '1/cm')}`, `stood, but no steady turn (${whyNotSteady(result)})`);
+    parts.push(i18n.t('fig.cell.mean', { curvature: i18n.qty(result.curvature, 4, '1/cm') }), i18n.t('fig.cell.unsteady', { why: whyNotSteady(i18n, result) }));
   } else {
-    const why = (result.failure ?? 'unstable').replace(/_/g, ' ');
-    const when = Number.isFinite(result.failureTime) ? ` at t = ${fmt(result.failureTime, 1, 's')}` : '';
-    parts.push('curvature –', `fell: ${why}${when}`);
+    const known = ['support_lost', 'total_load_lost', 'com_too_low', 'degenerate_support', 'non_finite'].includes(result.failure);
+    const why = known ? i18n.t(`fall.${result.failure}`) : i18n.t('fall.unknown');
+    const when = Number.isFinite(result.failureTime) ? i18n.qty(result.failureTime, 1, 's') : null;
+    parts.push(i18n.t('fig.cell.noCurvature'), i18n.t('fig.cell.fell', { why, when: when ?? '', timed: when ? 'yes' : 'no' }));
   }
   return parts.join(' · ');
 }

@@ -5,7 +5,10 @@
 
 export const LOCALES = [
   { code: 'en', name: 'English' },
+  { code: 'es', name: 'Español' },
   { code: 'de', name: 'Deutsch' },
+  { code: 'fr', name: 'Français' },
+  { code: 'zh-CN', name: '简体中文' },
 ];
 
 /** The source language: every key is in its table, and a message missing elsewhere is its. */
