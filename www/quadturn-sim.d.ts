@@ -4,7 +4,7 @@ import type { ControlName, Readout, Simulation } from './pkg/quadturn.js';
 
 /** The detail of `quadturn-invalid`: an attribute whose value was not used. */
 export interface QuadturnInvalid {
-  attribute: ControlName | 'controls' | 'measures' | 'speed';
+  attribute: ControlName | 'controls' | 'measures' | 'speed' | 'locale';
   /** The value as given. */
   value: string;
   /** "invalid NAME = VALUE: valid range is RANGE". */
@@ -24,7 +24,9 @@ export interface QuadturnSimEventMap extends HTMLElementEventMap {
  * `<quadturn-sim propulsion="100" bending="0.4" axial-shift="1" controls="bending,propulsion">`:
  * the model's play area on its own loop. Attributes: the controls by the parameter table's names
  * (in their units), `controls` (the sliders shown, a comma list of control names), `measures`
- * (any of speed, curvature, radius), `speed` (0.1, 0.25, 0.5, 1, 2, 4), `paused`, `projector`.
+ * (any of speed, curvature, radius), `speed` (0.1, 0.25, 0.5, 1, 2, 4), `paused`, `projector`,
+ * `locale` (en, es, de, fr, zh-CN: its words and numbers; else its page's lang, then the
+ * browser's languages).
  */
 export class QuadturnSim extends HTMLElement {
   static readonly observedAttributes: string[];

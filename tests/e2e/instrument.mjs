@@ -437,7 +437,7 @@ test('I8. no live region chatters: while the model runs a screen reader hears th
     for (let i = 1; i < spoken.length; i++) {
       if (spoken[i][1] === 'announce-state' && spoken[i - 1][1] === 'announce-state') assert.ok(spoken[i][0] - spoken[i - 1][0] >= 3900, 'state changes at most every 4 s');
     }
-    assert.ok(texts.some((t) => /^announce-state: turning steadily, radius [\d.]+ cm left$/.test(t)), `the verdict is said: ${texts.join(' | ')}`);
+    assert.ok(texts.some((t) => /^announce-state: Turning steadily, radius [\d.]+ cm left$/.test(t)), `the verdict is said: ${texts.join(' | ')}`);
     for (const id of ['out-time', 'out-speed', 'out-curvature', 'out-radius', 'out-state']) assert.equal(await page.getAttribute(`#${id}`, 'aria-live'), 'off', `#${id} is no live region`);
   });
 });

@@ -43,7 +43,8 @@ for (const code of ['de', 'zh-CN']) {
     const seen = [];
     try {
       assert.deepEqual(await page.evaluate(() => [document.documentElement.lang, document.documentElement.dir]), [code, 'ltr']);
-      assert.equal(await page.$eval('#locale', (s) => s.value), code, 'the language menu shows the locale');
+      assert.equal(await page.$eval('#locale-menu [aria-current]', (b) => b.dataset.locale), code, 'the language menu marks the locale');
+      assert.equal(await page.$eval('#locale', (b) => b.textContent), code === 'de' ? 'DE' : '中文', 'the button names it');
       assert.equal(await text(page, 'reset-all'), translated['header.resetAll']);
       for (const vp of [PROJECTOR, TABLET]) {
         await page.setViewportSize(vp);
@@ -88,7 +89,8 @@ for (const code of ['de', 'zh-CN']) {
 
 test('L2. the locale: the link\'s, then the browser\'s language (de-AT: de, zh-TW: zh-CN), then English; one the page lacks is reported and the browser\'s used', { timeout: TEST_TIMEOUT }, async () => {
   const lang = (page) => page.evaluate(() => document.documentElement.lang);
-  for (const [browserLocale, want] of [['de-AT', 'de'], ['zh-TW', 'zh-CN'], ['fr-CA', 'fr'], ['es-MX', 'es'], ['ja-JP', 'en']]) {
+  // (i18n.test.mjs checks the matching of more tags; here, that the browser's reach the page.)
+  for (const [browserLocale, want] of [['de-AT', 'de'], ['zh-TW', 'zh-CN'], ['ja-JP', 'en']]) {
     await withPage('', async ({ page }) => assert.equal(await lang(page), want, `a browser in ${browserLocale}`), { locale: browserLocale });
   }
   await withPage('?locale=fr', async ({ page }) => {
@@ -103,7 +105,9 @@ test('L2. the locale: the link\'s, then the browser\'s language (de-AT: de, zh-T
 
 test('L3. the language menu reopens the page in that language with the settings, and Copy link keeps it', { timeout: TEST_TIMEOUT }, async () => {
   await withPage('?propulsion=500&speed=2#steer', async ({ page }) => {
-    await Promise.all([page.waitForURL(/locale=zh-CN/), page.selectOption('#locale', 'zh-CN')]);
+    await page.click('#locale');
+    assert.equal(await page.isVisible('#locale-menu'), true, 'the menu opens');
+    await Promise.all([page.waitForURL(/locale=zh-CN/), page.click('#locale-menu [data-locale="zh-CN"]')]);
     await waitFor(() => page.evaluate(() => document.body?.dataset.ready === '1'), 20_000, { label: 'the page in Chinese', page });
     assert.equal(await page.evaluate(() => document.documentElement.lang), 'zh-CN');
     assert.equal(await value(page, 'ctl-propulsion'), '500');

@@ -456,7 +456,7 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift: axial });
     console.log(`figures: 10x10 cat panel: ${run.status}`);
     const caption = await text(page, 'fig-caption');
-    assert.match(caption, /^Lateral force, 0 to 80000 dyn on a body of 4000 g .*propulsion 5440–216000 dyn .*of 100 cells stable\. Colour: steady turns only, 0 to 0\.14 \/cm, the scale every panel of this body shares\. Dashed: the paper's 5 and 15 cm\/s for the mouse, at the same Froude number \(12\.2 and 36\.5 cm\/s\)\.$/);
+    assert.match(caption, /^Lateral force, 0 to 80,000 dyn on a body of 4000 g .*propulsion 5440–216,000 dyn .*of 100 cells stable\. Colour: steady turns only, 0 to 0\.14 \/cm, the scale every panel of this body shares\. Dashed: the paper's 5 and 15 cm\/s for the mouse, at the same Froude number \(12\.2 and 36\.5 cm\/s\)\.$/);
     const stable = Number(caption.match(/(\d+) of 100 cells stable/)[1]);
     assert.ok(stable > 10, `${stable} stable cells on the cat`);
     // A click reads the cell but leaves the live model (the mouse) alone.
@@ -465,7 +465,7 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     await page.evaluate(() => document.addEventListener('quadturn-load', () => window.__countLoad()));
     const box = await plotBox(page);
     await page.mouse.click(box.x + box.w * 0.75, box.y + box.h * 0.5);
-    assert.match(await text(page, 'fig-hover'), /propulsion \d+ dyn/);
+    assert.match(await text(page, 'fig-hover'), /propulsion [\d,]+ dyn/);
     assert.match(await text(page, 'fig-loaded'), /^Not loaded: the live model walks the mouse of Table 1, not the 4000 g body\.$/);
     assert.equal(loads, 0, 'no quadturn-load for another body');
     assert.equal(await page.isVisible('#fig-watch'), false);

@@ -19,6 +19,7 @@ import { Tour } from './tour/tour.js';
 import { bindTabs } from './tabs.js';
 import { errorWords } from './controls/labels.js';
 import { pageI18n } from './i18n/i18n.js';
+import { bindLanguageMenu } from './i18n/menu.js';
 import { LOCALES } from './i18n/locales.js';
 
 const $ = (id) => document.getElementById(id);
@@ -267,17 +268,11 @@ async function main() {
   if (i18n.linkError !== null) linkErrors.push(t('link.locale', { value: i18n.linkError, locales: LOCALES.map((l) => l.code).join(', ') }));
   if (linkErrors.length) play.notice(t('link.errors', { errors: linkErrors.join('; ') }));
 
-  // The language menu: the same settings in another language (a new page load: every word,
-  // number and the element's lang change at once).
-  const menu = $('locale');
-  for (const l of LOCALES) menu.append(Object.assign(new Option(l.name, l.code), { lang: l.code }));
-  menu.value = i18n.locale;
-  menu.addEventListener('change', () => {
-    location.assign(linkFor({
-      controls: play.values(), defaults, speed: play.loop.speed, paused: !play.loop.playing,
-      projector: $('contrast').checked, screen: screens.current(), locale: menu.value,
-    }));
-  });
+  // The language menu: the same settings in another language.
+  bindLanguageMenu($('locale'), $('locale-menu'), i18n, (code) => linkFor({
+    controls: play.values(), defaults, speed: play.loop.speed, paused: !play.loop.playing,
+    projector: $('contrast').checked, screen: screens.current(), locale: code,
+  }));
 
   $('noscript-message').hidden = true;
   document.body.dataset.ready = '1';

@@ -1,14 +1,14 @@
 // The sliders: built from the model's parameter table (so their ranges, steps and units are the
 // model's own), with plain labels, a short hint and the detail (symbol, unit, range, the
-// paper's name) behind an info button, and the turn direction, in the words of the locale. Each turning slider has an
-// "against the turn" box: the paper's future work, antagonistic configurations, sets a
-// strategy with the sign opposite to the turn direction.
+// paper's name) behind an info button, and the turn direction, in the words of the locale.
+// Each turning slider has an "against the turn" box: the paper's future work, antagonistic
+// configurations, sets a strategy with the sign opposite to the turn direction.
 //
 // Everything is looked up inside the element given (`root`), never in the rest of the page.
 
 import { TERMS, TURNING, rangeWords } from './labels.js';
 
-export function digits(step) {
+function digits(step) {
   return Math.max(0, Math.min(3, Math.ceil(-Math.log10(step))));
 }
 

@@ -16,7 +16,7 @@ function flag(q, name, errors) {
   if (!q.has(name)) return null;
   const v = q.get(name);
   if (FLAGS.includes(v)) return v === '1';
-  errors.push({ key: 'link.values', args: { name, value: v, values: FLAGS.join(', ') } });
+  errors.push({ key: 'link.flag', args: { name, value: v } });
   return null;
 }
 

@@ -86,8 +86,9 @@ export function curvatureColour(k, range) {
 
 /**
  * Draw the panel on ctx over w × h CSS px (dpr device px each). view: {grid, results, range,
- * highlight: {col, row} | null, contrast, placeholder, i18n (the words, js/i18n)}. Returns the plot area {x, y, w, h, n}
- * in CSS px and the speed ticks labelled, or null when there is no grid.
+ * highlight: {col, row} | null, contrast, placeholder, i18n (the words, js/i18n)}. Returns the
+ * plot area {x, y, w, h, n} in CSS px and the speed ticks labelled, or null when there is no
+ * grid.
  */
 export function render(ctx, w, h, dpr, view) {
   const P = view.contrast ? PALETTE.contrast : PALETTE.normal;

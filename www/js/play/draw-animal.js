@@ -4,9 +4,8 @@
 //
 // `V` is the view: { X(x), Y(y) world cm -> canvas px, scale (px per cm), px (line unit),
 // dpr, L (frame layout) }. `S` is the style: { P (palette), contrast, alpha, traceStyle(tag)
-// -> {colour, dash, width}, limbLabels, forces, loads (with i18n, the words of the loads' labels),
-// perDyn (cm of arrow per dyn), label,
-// labelSide (+1 right of the head, -1 left) }.
+// -> {colour, dash, width}, limbLabels, forces, loads (with i18n, the words of the loads'
+// labels), perDyn (cm of arrow per dyn), label, labelSide (+1 right of the head, -1 left) }.
 
 import { arrow, diamond, haloLabel, label } from './shapes.js';
 

@@ -6,8 +6,7 @@
 // would chatter): a status line says when the verdict changes, a few seconds apart at most.
 // Its words are keys (data-i18n, data-i18n-attr) that js/i18n localize() fills for the locale.
 
-/** The simulation speeds (the options' values; their text is the locale's number and ×). */
-export const SPEED_OPTIONS = ['0.1', '0.25', '0.5', '1', '2', '4'];
+import { SPEEDS } from '../controls/url.js';
 
 const MORE = [
   ['out-stage', 'more.stage'], ['out-mode', 'more.mode'], ['out-judged', 'more.judged'], ['out-spread', 'more.spread'],
@@ -74,7 +73,7 @@ export const PLAY_AREA_HTML = `
   <span id="step-hint" class="visually-hidden" data-i18n="time.stepHint"></span>
   <button type="button" id="reset" data-i18n="time.reset"></button>
   <label for="speed" data-i18n="time.speed"></label>
-  <select id="speed">${SPEED_OPTIONS.map((v) => `<option value="${v}"${v === '1' ? ' selected' : ''}></option>`).join('')}</select>
+  <select id="speed">${SPEEDS.map((v) => `<option value="${v}"${v === '1' ? ' selected' : ''}></option>`).join('')}</select>
 </div>
 <div class="pa-footfall">
   <canvas id="footfall" role="img" data-i18n-attr="aria-label:footfall.label"></canvas>

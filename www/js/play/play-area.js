@@ -7,7 +7,7 @@
 // What the measures say of the gait is the model's verdict (readout().state): the figures'
 // steady-turn rule, applied in the model, never here.
 
-import { PLAY_AREA_HTML, SPEED_OPTIONS } from './markup.js';
+import { PLAY_AREA_HTML } from './markup.js';
 import { StateViews } from '../../pkg/views.js';
 import { Loop } from './loop.js';
 import { Renderer } from './draw.js';
