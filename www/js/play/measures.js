@@ -92,7 +92,7 @@ export class Measures {
     this.set('out-curvature', i18n.qty(r.curvature, 3, '/cm'));
     this.set('out-radius', radiusMeasure(i18n, r));
     this.set('out-stride', i18n.qty(r.strideFrequency, 2, 'Hz'));
-    ['lf', 'rf', 'lh', 'rh'].forEach((limb, i) => this.set(`out-duty-${limb}`, i18n.num(r.dutyFactors[i], 2)));
+    ['LF', 'RF', 'LH', 'RH'].forEach((limb) => this.set(`out-duty-${limb.toLowerCase()}`, i18n.num(r.dutyFactors[limb], 2)));
     this.set('out-ratio-fore', i18n.num(r.dutyRatioFore, 2));
     this.set('out-ratio-hind', i18n.num(r.dutyRatioHind, 2));
   }
