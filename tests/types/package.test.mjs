@@ -40,7 +40,7 @@ test('npm pack makes a tarball of the package, with its files and nothing else',
   const element = files.filter((f) => f.startsWith('element/'));
   assert.deepEqual(files.filter((f) => !f.startsWith('element/')), ['README.md', 'package.json', 'quadturn.d.ts', 'quadturn.js', 'quadturn_bg.wasm', 'views.d.ts', 'views.js']);
   // The element with its modules, stylesheets and declarations, and no copy of the wasm.
-  for (const f of ['element/quadturn-sim.js', 'element/quadturn-sim.d.ts', 'element/quadturn-sim.css', 'element/play-area.css', 'element/js/play/play-area.js', 'element/pkg/quadturn.js', 'element/pkg/quadturn.d.ts']) {
+  for (const f of ['element/quadturn-sim.js', 'element/quadturn-sim.d.ts', 'element/quadturn-sim.css', 'element/play-area.css', 'element/js/play/play-area.js', 'element/js/i18n/locales/de.js', 'element/js/i18n/locales/zh-CN.js', 'element/pkg/quadturn.js', 'element/pkg/quadturn.d.ts']) {
     assert.ok(element.includes(f), `${f} in the package`);
   }
   assert.ok(!element.some((f) => f.endsWith('.wasm')), 'one wasm module, at the package root');

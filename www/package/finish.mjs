@@ -7,10 +7,11 @@
 // 2. A clear error after free(): wasm-bindgen's methods on a freed Simulation fail with "null
 //    pointer passed to rust"; guard.js, appended to quadturn.js, names the method and says why.
 // 3. The <quadturn-sim> element as `quadturn/element`: www/quadturn-sim.js, the modules it
-//    imports (found by following its imports, so the set follows the element), its
-//    stylesheets and declarations, in pkg/element/ with www's layout; its imports of the page's
-//    pkg/ (quadturn.js, views.js) land on two-line re-exports of the package's own modules, so
-//    that a page importing both `quadturn` and `quadturn/element` loads one wasm module.
+//    imports (found by following its imports, so the set follows the element, with the
+//    string tables js/i18n loads by locale), its stylesheets and declarations, in pkg/element/
+//    with www's layout; its imports of the page's pkg/ (quadturn.js, views.js) land on two-line
+//    re-exports of the package's own modules, so that a page importing both `quadturn` and
+//    `quadturn/element` loads one wasm module.
 //
 //   node www/package/finish.mjs DIST
 
