@@ -451,12 +451,12 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     // The axial shift keeps its share of the limb's reach D, the maxima are the cat's.
     const axial = Number(await page.inputValue('#fig-axial-shift'));
     assert.ok(axial > 3 && axial < 4, `axial shift ${axial} cm for the cat`);
-    assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 80000 dyn/);
+    assert.match(await page.$eval('#fig-kind option[value="lateral-force"]', (o) => o.textContent), /0 to 80,000 dyn/);
     assert.match(await text(page, 'fig-body-hint'), /^Table 1's mouse scaled to 4000 g \(allometric rule\): L [\d.]+, H [\d.]+, h [\d.]+ cm\.$/);
     const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift: axial });
     console.log(`figures: 10x10 cat panel: ${run.status}`);
     const caption = await text(page, 'fig-caption');
-    assert.match(caption, /^Lateral force, 0 to 80000 dyn on a body of 4000 g .*propulsion 5440–216000 dyn .*of 100 cells stable\. Colour: steady turns only, 0 to 0\.14 \/cm, the scale every panel of this body shares\. Dashed: the paper's 5 and 15 cm\/s for the mouse, at the same Froude number \(12\.2 and 36\.5 cm\/s\)\.$/);
+    assert.match(caption, /^Lateral force, 0 to 80,000 dyn on a body of 4000 g .*propulsion 5440–216,000 dyn .*of 100 cells stable\. Colour: steady turns only, 0 to 0\.14 \/cm, the scale every panel of this body shares\. Dashed: the paper's 5 and 15 cm\/s for the mouse, at the same Froude number \(12\.2 and 36\.5 cm\/s\)\.$/);
     const stable = Number(caption.match(/(\d+) of 100 cells stable/)[1]);
     assert.ok(stable > 10, `${stable} stable cells on the cat`);
     // A click reads the cell but leaves the live model (the mouse) alone.
@@ -465,7 +465,7 @@ test('9b. figures view: the body control runs the panel on a cat-sized body in i
     await page.evaluate(() => document.addEventListener('quadturn-load', () => window.__countLoad()));
     const box = await plotBox(page);
     await page.mouse.click(box.x + box.w * 0.75, box.y + box.h * 0.5);
-    assert.match(await text(page, 'fig-hover'), /propulsion \d+ dyn/);
+    assert.match(await text(page, 'fig-hover'), /propulsion [\d,]+ dyn/);
     assert.match(await text(page, 'fig-loaded'), /^Not loaded: the live model walks the mouse of Table 1, not the 4000 g body\.$/);
     assert.equal(loads, 0, 'no quadturn-load for another body');
     assert.equal(await page.isVisible('#fig-watch'), false);
@@ -636,7 +636,7 @@ test('12a. goal steering: the corner course with the "best" policy is reached, t
     await fastForward(page, 0.5);
     assert.equal(await mode(page), 'goal');
     assert.equal(await locked(page), true, 'the sliders take no input while the controller steers');
-    assert.match(await text(page, 'out-state'), /^To the goal, \d+ %: /);
+    assert.match(await text(page, 'out-state'), /^To the goal, \d+\s?%: /);
 
     // On the Walk and turn screen, the locked sliders say why, with a Stop beside them.
     await goScreen(page, 'walk');
@@ -853,7 +853,7 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     await page.click('#ghost-apply');
     // The ghost's status words its verdict: a steady turn with its radius.
     const k = await waitFor(async () => {
-      const m = /turning steadily, radius ([\d.]+) cm left/.exec(await text(page, 'ghost-status'));
+      const m = /[Tt]urning steadily, radius ([\d.]+) cm left/.exec(await text(page, 'ghost-status'));
       return m && 1 / Number(m[1]) > 0.03 && 1 / Number(m[1]);
     }, WAIT, { label: 'the ghost to turn', page });
     const main = await waitReadout(page, 'out-curvature', (v) => Math.abs(v) < 0.01, 'to read a straight walk (the model itself)');
@@ -879,7 +879,7 @@ test('12d. a ghost forks the model, runs beside it with its own controls or poli
     await page.click('#ghost-start');
     const status = await waitFor(async () => {
       const s = await text(page, 'ghost-status');
-      return /progress \d+ %/.test(s) && s;
+      return /progress \d+\s?%/.test(s) && s;
     }, 5000, { label: 'the ghost to follow the course', page });
     assert.equal(await page.isDisabled('#ghost-apply'), true, 'the ghost\'s fields are off while its controller drives it');
     assert.equal(await mode(page), 'goal', 'the model still follows its goal');
