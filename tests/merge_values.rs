@@ -137,3 +137,60 @@ fn crlf_and_a_bom_are_read_and_each_misleading_message_says_what_is_wrong() {
     assert_eq!(code, 2);
     assert!(err.contains("its header differs from this version's sweep columns (34 columns where there are 34; 'curv' where 'curvature' belongs)"), "{err}");
 }
+
+/// Merges `inputs` into a fresh `out`: whether it was refused (exit 2, nothing written) or
+/// merged, read off the exit code and the output file, not the wording of a message.
+fn merged(out: &Path, inputs: &[&Path]) -> Option<String> {
+    let _ = std::fs::remove_file(out);
+    let (code, err) = merge(out, inputs);
+    match code {
+        0 => Some(std::fs::read_to_string(out).expect("a merge that succeeds writes its file")),
+        2 => {
+            assert!(!out.exists(), "a refused merge writes nothing: {err}");
+            None
+        }
+        _ => panic!("exit {code}: {err}"),
+    }
+}
+
+/// Mutation `merge-version` (merge ignoring the identity line's version). A shard another
+/// version of quadturn wrote, its digest still right (the digest covers the rows), is refused, in
+/// both formats; the same shard with this version merges into the whole sweep.
+#[test]
+fn a_shard_of_another_version_is_refused_and_the_same_shard_of_this_version_merges() {
+    let this = env!("CARGO_PKG_VERSION");
+    for ext in ["csv", "json"] {
+        let (_, whole) = sweep(&format!("v-whole.{ext}"), None);
+        let (one, _) = sweep(&format!("v1.{ext}"), Some("1/2"));
+        let (two, text) = sweep(&format!("v2.{ext}"), Some("2/2"));
+        let out = tmp(&format!("v-merged.{ext}"));
+        assert_eq!(merged(&out, &[&one, &two]).as_deref(), Some(whole.as_str()), "{ext}: this version's shards");
+        let (from, to) = if ext == "csv" {
+            (format!(" version={this} "), " version=0.0.1 ".to_string())
+        } else {
+            (format!("\"version\": \"{this}\""), "\"version\": \"0.0.1\"".to_string())
+        };
+        let older = text.replacen(&from, &to, 1);
+        assert_ne!(older, text, "{ext}: the version is in the identity");
+        let old = tmp(&format!("v-old.{ext}"));
+        std::fs::write(&old, &older).unwrap();
+        assert_eq!(merged(&out, &[&one, &old]), None, "{ext}: a shard written by quadturn 0.0.1");
+        assert_eq!(merged(&out, &[&old, &one]), None, "{ext}: first or not");
+    }
+}
+
+/// A shard given twice is refused by what merge does (exit 2, no output), with or without the
+/// shard that is missing, in both formats (the wording is tests/cluster.rs's and test_labs.py's).
+#[test]
+fn a_shard_given_twice_is_refused_whatever_else_is_given() {
+    for ext in ["csv", "json"] {
+        let (one, _) = sweep(&format!("d1.{ext}"), Some("1/2"));
+        let (two, text) = sweep(&format!("d2.{ext}"), Some("2/2"));
+        let copy = tmp(&format!("d2-copy.{ext}"));
+        std::fs::write(&copy, &text).unwrap();
+        let out = tmp(&format!("d-merged.{ext}"));
+        assert!(merged(&out, &[&one, &two]).is_some(), "{ext}");
+        assert_eq!(merged(&out, &[&one, &two, &copy]), None, "{ext}: 2/2 twice");
+        assert_eq!(merged(&out, &[&two, &copy]), None, "{ext}: 2/2 twice, 1/2 missing");
+    }
+}

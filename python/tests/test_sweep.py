@@ -168,6 +168,9 @@ BAD = [
     (dict(strategy="bending", axial_shift=[0, 3]), "invalid axial_shift = [0, 3]: valid range is [0, 2] cm (3 is outside)"),
     (dict(strategy="bending", axial_shift=[]), "invalid axial_shift = []: valid range is one number, a list of numbers in [0, 2] cm, or (A, B, N)"),
     (dict(strategy="bending", shard=(3, 2)), "invalid shard = (3, 2): valid range is (K, N) or 'K/N' with 1 <= K <= N"),
+    (dict(strategy="bending", shard=(0, 2)), "invalid shard = (0, 2): valid range is (K, N) or 'K/N' with 1 <= K <= N"),
+    (dict(strategy="bending", shard="0/2"), "invalid shard = '0/2': valid range is (K, N) or 'K/N' with 1 <= K <= N"),
+    (dict(strategy="bending", shard=(1, 0)), "invalid shard = (1, 0): valid range is (K, N) or 'K/N' with 1 <= K <= N"),
     (dict(strategy="bending", shard="1of2"), "invalid shard = '1of2': valid range is (K, N) or 'K/N' with 1 <= K <= N"),
     (dict(strategy="bending", mass=9000), "invalid mass = 9000: valid range is [5, 5000] g"),
 ]

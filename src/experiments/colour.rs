@@ -76,4 +76,39 @@ mod tests {
         // Halfway between the first two viridis stops: rounded per channel.
         assert_eq!(sequential(0.5 / 15.0), [70, 14, 96]);
     }
+    /// Matplotlib's viridis (matplotlib/_cm_listed.py, `_viridis_data`), entries 0, 17, ..., 255
+    /// as published: floats in [0, 1], written here from matplotlib 3.11, not from `VIRIDIS`.
+    const MATPLOTLIB_VIRIDIS: [[f64; 3]; 16] = [
+        [0.267004, 0.004874, 0.329415],
+        [0.282656, 0.100196, 0.42216],
+        [0.277134, 0.185228, 0.489898],
+        [0.253935, 0.265254, 0.529983],
+        [0.221989, 0.339161, 0.548752],
+        [0.190631, 0.407061, 0.556089],
+        [0.163625, 0.471133, 0.558148],
+        [0.139147, 0.533812, 0.555298],
+        [0.120565, 0.596422, 0.543611],
+        [0.134692, 0.658636, 0.517649],
+        [0.20803, 0.718701, 0.472873],
+        [0.327796, 0.77398, 0.40664],
+        [0.477504, 0.821444, 0.318195],
+        [0.647257, 0.8584, 0.209861],
+        [0.82494, 0.88472, 0.106217],
+        [0.993248, 0.906157, 0.143936],
+    ];
+
+    #[test]
+    fn viridis_is_matplotlibs_and_rdbu_is_colorbrewers_by_value() {
+        for (k, want) in MATPLOTLIB_VIRIDIS.iter().enumerate() {
+            let want: Rgb = want.map(|c| (c * 255.0).round() as u8);
+            // Read through the function the heatmaps colour with, at each stop.
+            assert_eq!(sequential(k as f64 / 15.0), want, "viridis entry {}", 17 * k);
+        }
+        // ColorBrewer's RdBu, 11 classes, as its hex codes (colorbrewer2.org).
+        let rdbu = ["053061", "2166ac", "4393c3", "92c5de", "d1e5f0", "f7f7f7", "fddbc7", "f4a582", "d6604d", "b2182b", "67001f"];
+        for (k, hex) in rdbu.iter().enumerate() {
+            let want: Rgb = std::array::from_fn(|i| u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).unwrap());
+            assert_eq!(diverging(k as f64 / 5.0 - 1.0), want, "RdBu class {k}");
+        }
+    }
 }

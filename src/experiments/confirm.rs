@@ -333,10 +333,15 @@ mod tests {
             controls: Controls { lateral_force: 150.0, propulsion: 330.0, axial_shift: 1.0, ..Controls::default() },
             ..Params::default()
         };
-        let o = protocol::run(&q, &Protocol::for_params(&q)).unwrap();
-        let long = protocol::run(&q, &setup.confirming(&q)).unwrap().steady_curvature().expect("steady with the long settle");
+        // Its long settle written out here: the default phases with ten times the settle.
+        let normal = Protocol::for_params(&q);
+        let o = protocol::run(&q, &normal).unwrap();
+        let ten_times = Protocol { settle: 10.0 * normal.settle, ..normal };
+        let long = protocol::run(&q, &ten_times).unwrap().steady_curvature().expect("steady with the long settle");
+        let k = o.steady_curvature().unwrap();
+        assert!(long != k && (long - k).abs() <= 0.02 * k, "the long settle moves the curvature a little: {k} -> {long}");
         let cell = CellResult::new(sweep::Cell { index: 0, controls: q.controls, intensity: 150.0, s: None }, &o);
-        assert_eq!(holds(&setup, &cell).unwrap(), Some(long));
+        assert_eq!(holds(&setup, &cell).unwrap(), Some(long), "the long run's curvature, not the swept one");
     }
 
     #[test]

@@ -127,6 +127,15 @@ test('E2. attributes change the model, exactly: controls, a removed one back to 
     assert.equal(s.target.bending, 0.15);
     assert.equal(s.target['lateral-force'], 37);
     assert.equal(await page.$eval('#slow', (el) => el.shadowRoot.querySelector('#ctl-bending').value), '0.15', 'the slider follows');
+    // Each of the five control attributes moves the model's target, the shifts too.
+    await setAttr(page, '#slow', 'lateral-shift', '0.1');
+    await setAttr(page, '#slow', 'axial-shift', '0.7');
+    s = await state(page, '#slow');
+    assert.deepEqual([s.target['lateral-shift'], s.target['axial-shift']], [0.1, 0.7]);
+    await setAttr(page, '#slow', 'axial-shift', '1');
+    await setAttr(page, '#slow', 'lateral-shift', null);
+    s = await state(page, '#slow');
+    assert.deepEqual([s.target['lateral-shift'], s.target['axial-shift']], [0, 1], 'back, the removed one to its start value');
     await setAttr(page, '#slow', 'lateral-force', null);
     assert.equal((await state(page, '#slow')).target['lateral-force'], 0, 'a removed attribute is the start value again');
     await setAttr(page, '#slow', 'bending', '-0.3');
