@@ -6,6 +6,8 @@
 #   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), sweeps, whole CLI
 #                       processes (30-s, 300-s and 100,000-s runs, figures with their CPU time)
 #   ./build.sh wheel    the Python package's portable wheel (abi3, manylinux2014) into dist/wheels/
+#   ./build.sh mutants  the mutation check (scripts/mutants.sh [NAME...]; docs/TESTING.md): plants each
+#                       listed bug in a scratch copy and reports the ones the tests let live
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -185,6 +187,13 @@ case "${1:-build}" in
     wheel)
         build_wheel dist/wheels
         ;;
+    mutants)
+        # The page's mutations are tested against a copy of dist/, Python's with the test venv.
+        [ -d dist/pkg ] || build_web
+        [ -x target/python-venv/bin/python ] || test_python
+        shift
+        exec scripts/mutants.sh "$@"
+        ;;
     bench)
         # Native first: it writes its median for the wasm run's ratio (benches/wasm_speed.mjs).
         cargo bench --bench speed
@@ -194,7 +203,7 @@ case "${1:-build}" in
         cargo bench --bench cli
         ;;
     *)
-        echo "usage: ./build.sh [build|serve|test|bench|wheel]" >&2
+        echo "usage: ./build.sh [build|serve|test|bench|wheel|mutants]" >&2
         exit 2
         ;;
 esac
