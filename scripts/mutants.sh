@@ -8,7 +8,7 @@
 #   scripts/mutants.sh            every mutation
 #   scripts/mutants.sh NAME...    those only
 # Run through `./build.sh mutants` (not part of `./build.sh test`: each Rust mutation rebuilds
-# the crate, about 1-3 minutes on 2 cores). Needs dist/ (./build.sh) for the page's mutations
+# the crate, about a minute on 2 cores, the first one all dependencies). Needs dist/ (./build.sh) for the page's mutations
 # and the wheel's venv (target/wheel-venv, target/python-venv: ./build.sh test) for Python's.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -16,28 +16,29 @@ repo=$PWD
 work=$repo/target/mutants
 tree=$work/tree
 
-# name | file | perl substitution (applied once, -0: may span lines) | tests: cargo ARGS, py FILE, web FILE
+# Tab-separated: name, file, perl substitution (-0: it may span lines), tests (cargo ARGS,
+# py FILE, web FILE).
 MUTATIONS=$(cat <<'LIST'
-straight-tolerance|src/model/metrics.rs|s/STRAIGHT_TOLERANCE: f64 = 1e-4;/STRAIGHT_TOLERANCE: f64 = 1e-2;/|cargo --test oracles
-merge-version|src/experiments/sweep_file.rs|s/if id.version != env!/if false \&\& id.version != env!/|cargo --test merge_values
-width-exponent|src/experiments/scaling.rs|s/TRUNK_WIDTH_ALLOMETRY: f64 = 0.375;/TRUNK_WIDTH_ALLOMETRY: f64 = 1.0 \/ 3.0;/|cargo --test oracles
-dt-unscaled|src/experiments/scaling.rs|s/let dt = base.numerics.dt \* time_scale\(&body\) \/ time_scale\(&Body::default\(\)\);/let dt = base.numerics.dt;/|cargo --test oracles --test scaling
-weight-without-g|src/model/params.rs|s/\(body.mass \* body.gravity\) \/ \(t.mass \* t.gravity\)/body.mass \/ t.mass/|cargo --test oracles
-froude-without-g|src/experiments/scaling.rs|s/v \* v \/ \(body.gravity \* body.height\)/v * v \/ (1000.0 * body.height)/|cargo --test oracles
-tick-without-g|src/model/protocol.rs|s/\(\(body.length \/ body.gravity\) \/ \(table.length \/ table.gravity\)\)/(body.length \/ table.length)/|cargo --test oracles
-python-shard-zero|python/src/sweep.rs|s/if k == 0 \|\| n == 0 \|\| k > n/if n == 0 || k > n/|py python/tests/test_sweep.py
-element-axial-shift|www/quadturn-sim.js|s/if \(controlNames.includes\(name\)\) \{/if (controlNames.includes(name) \&\& name !== 'axial-shift') {/|web tests/e2e/element.mjs
-reset-lateral-force|www/js/play/play-area.js|s/this.panel.reset\(defaults\);/this.panel.reset({ ...defaults, 'lateral-force': undefined });/|web tests/e2e/page.mjs
-viridis-entry|src/experiments/colour.rs|s/\[57, 86, 140\],/[57, 86, 141],/|cargo --lib colour::
-holds-skips-run|src/experiments/confirm.rs|s/Ok\(settled\(setup, &cell.cell.controls\)\?\.filter\(\|k2\| \(k2 - k\).abs\(\) <= HOLD_TOLERANCE \* k.abs\(\)\)\)/Ok(Some(k))/|cargo --lib confirm::tests::a_transient_turn_does_not_hold
-settle-factor|src/experiments/confirm.rs|s/SETTLE_FACTOR: f64 = 10.0;/SETTLE_FACTOR: f64 = 2.0;/|cargo --lib confirm::tests::the_confirming_run
-limb-exponent|src/experiments/scaling.rs|s/LIMB_ALLOMETRY: f64 = 0.35;/LIMB_ALLOMETRY: f64 = 1.0 \/ 3.0;/|cargo --test oracles
-trunk-exponent|src/experiments/scaling.rs|s/TRUNK_LENGTH_ALLOMETRY: f64 = 0.25;/TRUNK_LENGTH_ALLOMETRY: f64 = 1.0 \/ 3.0;/|cargo --test oracles
-steady-relative|src/model/metrics.rs|s/STEADY_RELATIVE: f64 = 0.2;/STEADY_RELATIVE: f64 = 0.5;/|cargo --lib metrics::
-lock-strides|src/model/metrics.rs|s/LOCK_MIN_STRIDES: usize = 3;/LOCK_MIN_STRIDES: usize = 1;/|cargo --lib metrics::
-phase-delay|src/steering/schedule.rs|s/let at = t \+ phase \* period;/let at = t;/|cargo --lib schedule::
-merge-order|src/experiments/sweep_file.rs|s/results.sort_by_key\(\|r\| r.cell.index\);/results.sort_by_key(|_| 0);/|cargo --test merge_values --test sweep_cli
-shard-twice|src/experiments/sweep_file.rs|s/if let Some\(other\) = seen\[k - 1\].replace\(name\) \{/if let Some(other) = seen[k - 1].replace(name).filter(|_| false) {/|cargo --test merge_values
+straight-tolerance	src/model/metrics.rs	s/STRAIGHT_TOLERANCE: f64 = 1e-4;/STRAIGHT_TOLERANCE: f64 = 1e-2;/	cargo --test oracles
+merge-version	src/experiments/sweep_file.rs	s/if id.version != env!/if false \&\& id.version != env!/	cargo --test merge_values
+width-exponent	src/experiments/scaling.rs	s/TRUNK_WIDTH_ALLOMETRY: f64 = 0.375;/TRUNK_WIDTH_ALLOMETRY: f64 = 1.0 \/ 3.0;/	cargo --test oracles
+dt-unscaled	src/experiments/scaling.rs	s/let dt = base.numerics.dt \* time_scale\(&body\) \/ time_scale\(&Body::default\(\)\);/let dt = base.numerics.dt;/	cargo --test oracles --test scaling
+weight-without-g	src/model/params.rs	s/\(body.mass \* body.gravity\) \/ \(t.mass \* t.gravity\)/body.mass \/ t.mass/	cargo --test oracles
+froude-without-g	src/experiments/scaling.rs	s/v \* v \/ \(body.gravity \* body.height\)/v * v \/ (1000.0 * body.height)/	cargo --test oracles
+tick-without-g	src/model/protocol.rs	s/\(\(body.length \/ body.gravity\) \/ \(table.length \/ table.gravity\)\)/(body.length \/ table.length)/	cargo --test oracles
+python-shard-zero	python/src/sweep.rs	s/if k == 0 \|\| n == 0 \|\| k > n/if n == 0 || k > n/	py python/tests/test_sweep.py
+element-axial-shift	www/quadturn-sim.js	s/if \(controlNames.includes\(name\)\) \{/if (controlNames.includes(name) \&\& name !== 'axial-shift') {/	web tests/e2e/element.mjs
+reset-lateral-force	www/js/play/play-area.js	s/this.panel.reset\(defaults\);/this.panel.reset({ ...defaults, 'lateral-force': undefined });/	web tests/e2e/page.mjs
+viridis-entry	src/experiments/colour.rs	s/\[57, 86, 140\],/[57, 86, 141],/	cargo --lib colour::
+holds-skips-run	src/experiments/confirm.rs	s/Ok\(settled\(setup, &cell.cell.controls\)\?\.filter\(\|k2\| \(k2 - k\).abs\(\) <= HOLD_TOLERANCE \* k.abs\(\)\)\)/Ok(Some(k))/	cargo --lib confirm::tests::a_transient_turn_does_not_hold
+settle-factor	src/experiments/confirm.rs	s/SETTLE_FACTOR: f64 = 10.0;/SETTLE_FACTOR: f64 = 2.0;/	cargo --lib confirm::tests::the_confirming_run
+limb-exponent	src/experiments/scaling.rs	s/LIMB_ALLOMETRY: f64 = 0.35;/LIMB_ALLOMETRY: f64 = 1.0 \/ 3.0;/	cargo --test oracles
+trunk-exponent	src/experiments/scaling.rs	s/TRUNK_LENGTH_ALLOMETRY: f64 = 0.25;/TRUNK_LENGTH_ALLOMETRY: f64 = 1.0 \/ 3.0;/	cargo --test oracles
+steady-relative	src/model/metrics.rs	s/STEADY_RELATIVE: f64 = 0.2;/STEADY_RELATIVE: f64 = 0.5;/	cargo --lib metrics::
+lock-strides	src/model/metrics.rs	s/LOCK_MIN_STRIDES: usize = 3;/LOCK_MIN_STRIDES: usize = 1;/	cargo --lib metrics::
+phase-delay	src/steering/schedule.rs	s/let at = t \+ phase \* period;/let at = t;/	cargo --lib schedule::
+merge-order	src/experiments/sweep_file.rs	s/results.sort_by_key\(\|r\| r.cell.index\);/results.sort_by_key(|_| 0);/	cargo --test merge_values --test sweep_cli
+shard-twice	src/experiments/sweep_file.rs	s/if let Some\(other\) = seen\[k - 1\].replace\(name\) \{/if let Some(other) = seen[k - 1].replace(name).filter(|_| false) {/	cargo --test merge_values
 LIST
 )
 # Survivors that change nothing a user sees, each explained in docs/TESTING.md.
@@ -51,14 +52,12 @@ copy_tree() {
     git ls-files -z --cached --others --exclude-standard | tar --null -T - --ignore-failed-read -cf - 2>/dev/null | tar -xf - -C "$tree"
 }
 
-# The tests of a Rust mutation, in the scratch tree with its own target directory (seeded once
-# from target/release, so that only the crate itself is rebuilt; incremental, so that a
-# one-line mutation rebuilds quickly).
+# The tests of a Rust mutation, in the scratch tree with its own target directory. Built
+# incrementally in 16 codegen units without LTO, so that a one-line mutation rebuilds in about a
+# minute rather than four (the release profile's one unit and thin LTO); neither changes a
+# floating-point result (no fast-math anywhere).
 run_cargo() {
-    if [ ! -d "$work/target/release" ]; then
-        mkdir -p "$work/target" && cp -a "$repo/target/release" "$work/target/release"
-    fi
-    export CARGO_TARGET_DIR="$work/target" CARGO_INCREMENTAL=1
+    export CARGO_TARGET_DIR="$work/target" CARGO_INCREMENTAL=1 CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_LTO=false
     (cd "$tree" && cargo test -q --release --no-run "$@" >"$work/log" 2>&1) || return 3
     (cd "$tree" && cargo test -q --release "$@" >>"$work/log" 2>&1)
 }
@@ -87,7 +86,7 @@ run_web() {
 want=("$@")
 killed=0 survived=() stale=()
 copy_tree
-while IFS='|' read -r name file subst tests; do
+while IFS=$'\t' read -r name file subst tests; do
     [ -n "$name" ] || continue
     if [ ${#want[@]} -gt 0 ] && ! printf '%s\n' "${want[@]}" | grep -qx "$name"; then continue; fi
     cp "$repo/$file" "$tree/$file"
