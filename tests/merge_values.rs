@@ -180,7 +180,7 @@ fn a_shard_of_another_version_is_refused_and_the_same_shard_of_this_version_merg
 }
 
 /// A shard given twice is refused by what merge does (exit 2, no output), with or without the
-/// shard that is missing, in both formats (the wording is tests/cluster.rs's and test_labs.py's).
+/// shard that is missing, in both formats (the wording is tests/sweep_cli.rs's and test_labs.py's).
 #[test]
 fn a_shard_given_twice_is_refused_whatever_else_is_given() {
     for ext in ["csv", "json"] {
