@@ -69,10 +69,11 @@ fn lateral_shift_prefers_a_small_axial_shift_at_high_speed() {
 }
 
 #[test]
-fn bending_plus_lateral_force_does_not_beat_bending_alone_and_peaks_near_the_papers_range() {
-    // At about 3 cm/s with a = 1 cm (Fig. 9A's peak, docs/REPRODUCTION.md): bending alone turns
-    // at 0.3-0.35 /cm, the paper's highest curvatures; mixing in lateral force (s = 0.6-0.9 of
-    // the pair's parameterisation, t up to the bending alone's magnitude) turns less sharply.
+fn at_one_cm_of_axial_shift_bending_plus_lateral_force_does_not_beat_bending_alone() {
+    // At about 3 cm/s with a = 1 cm: bending alone turns at 0.3-0.35 /cm, the paper's highest
+    // curvatures; mixing in lateral force (s = 0.6-0.9 of the pair's parameterisation, t up to
+    // the bending alone's magnitude) turns less sharply. The pair's synergy needs a larger axial
+    // shift (1.5-1.8 cm, docs/REPRODUCTION.md): `synergy` in the claims.
     let f0 = 149.0;
     let bending = best(&column(Strategy::Bending, f0, 1.0, &steps(1.2, 24)));
     assert!((0.3..0.36).contains(&bending), "bending alone {bending}");

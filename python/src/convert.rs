@@ -143,15 +143,21 @@ pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResu
             let values = readings::values(&py_name(&key));
             // A reading's valid values: its names, or (the bending frame) a share or its names.
             let range = if values.is_empty() { quadturn::model::params::bending_frame::RANGE.to_string() } else { format!("one of {}", values.join(", ")) };
-            let text: String = match value.extract::<String>() {
-                Ok(t) => t,
-                Err(_) => value.extract::<f64>().map(|v| v.to_string()).map_err(|_| invalid(&key, &value, &range))?,
+            // A name as text, or a number (the bending frame's share), echoed as given.
+            let (text, number): (String, Option<f64>) = match value.extract::<String>() {
+                Ok(t) => (t, None),
+                Err(_) => value.extract::<f64>().map(|v| (v.to_string(), Some(v))).map_err(|_| invalid(&key, &value, &range))?,
             };
             if chosen.iter().any(|(k, _)| py_name(k) == py_name(&key)) {
                 return Err(value_error(format!("{} given twice: give each parameter once", py_name(&key))));
             }
             chosen.push((key.clone(), text.clone()));
-            readings::variant(&chosen).map_err(|_| value_error(ParamError::text(&key, &text, range)))?;
+            readings::variant(&chosen).map_err(|_| {
+                value_error(match number {
+                    Some(v) => ParamError::new(&key, v, range.clone()),
+                    None => ParamError::text(&key, &text, range.clone()),
+                })
+            })?;
         } else {
             let what = match (accept, spec_by_name(&key).is_some() || readings::is_reading(&key)) {
                 (Accept::AllButControls, true) => format!("'{key}' is a control, set by the sweep itself"),

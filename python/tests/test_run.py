@@ -113,7 +113,7 @@ BAD = [
     (dict(propulsion=330, dt=0.1), "invalid dt = 0.1: valid range is [1e-5, 0.01] s"),
     (dict(propulsion=330, duration=0), "invalid duration = 0: valid range is (0, 100000] s"),
     (dict(propulsion=330, duration="long"), "invalid duration = 'long': valid range is a number in (0, 100000] s"),
-    (dict(propulsion=330, bending_frame="twist"), "invalid bending_frame = 'twist': valid range is one of segment, body"),
+    (dict(propulsion=330, bending_frame="twist"), "invalid bending_frame = 'twist': valid range is a share from 0 (body) to 1 (segment), or one of segment, body"),
     (dict(propulsion=330, bending_com=1), "invalid bending_com = 1: valid range is one of mass_centre, apex"),
     ({"propulsion": 330, "lateral_force": 10, "lateral-force": 20}, "lateral_force given twice (as lateral_force and lateral-force): give each parameter once"),
 ]

@@ -485,7 +485,8 @@ fn judge(e: &Evidence) -> Result<Vec<Claim>, ParamError> {
     }
     // The switch to lateral shift: from which bin on it is never beaten by lateral force.
     let switch = {
-        let fast: Vec<&(f64, usize, f64)> = win.iter().filter(|w| w.0 >= 11.0 && w.2 > 0.0).collect();
+        // Bins are centred on odd speeds (`bin_centre`); the paper's band ends at 40 cm/s.
+        let fast: Vec<&(f64, usize, f64)> = win.iter().filter(|w| w.0 >= 11.0 && w.0 < 40.0 && w.2 > 0.0).collect();
         let mut from = None;
         for w in fast.iter().rev() {
             if at(&e.envelopes[2], w.0) >= at(&e.envelopes[1], w.0) && at(&e.envelopes[2], w.0) > 0.0 {
@@ -500,12 +501,18 @@ fn judge(e: &Evidence) -> Result<Vec<Claim>, ParamError> {
         id: "switch-at-15",
         source: "Results, Fig. 7C",
         paper: "shifting the optimal turning capability from intermediate speeds to higher speeds (15–40 cm/s)",
-        rule: "lateral shift turns at least as sharply as lateral force in every bin from the 15-17 cm/s bin (centre 16) up (holds), from the 19-21 bin up (partly)",
+        rule: "lateral shift turns at least as sharply as lateral force in every 2 cm/s bin below 40 cm/s from the 16-18 cm/s bin (centre 17, the first wholly above 15) up (holds), from the 20-22 bin up (partly)",
         measured: match switch {
-            Some(v) => format!("lateral shift at least lateral force from the bin centred at {v:.0} cm/s up; at 16 cm/s {:.3} against {:.3} /cm", at(&e.envelopes[2], 16.0), at(&e.envelopes[1], 16.0)),
-            None => "lateral force beats lateral shift in the fastest bin".into(),
+            Some(v) => format!(
+                "lateral shift at least lateral force from the bin centred at {v:.0} cm/s up; at 15 cm/s {:.3} against {:.3} /cm, at 17 cm/s {:.3} against {:.3}",
+                at(&e.envelopes[2], 15.0),
+                at(&e.envelopes[1], 15.0),
+                at(&e.envelopes[2], 17.0),
+                at(&e.envelopes[1], 17.0)
+            ),
+            None => "lateral force beats lateral shift in the fastest bin below 40 cm/s".into(),
         },
-        verdict: Verdict::of(switch.is_some_and(|v| v <= 16.0), switch.is_some_and(|v| v <= 20.0)),
+        verdict: Verdict::of(switch.is_some_and(|v| v <= 17.0), switch.is_some_and(|v| v <= 21.0)),
     });
     // The ranking.
     let best: Vec<f64> = e.best.iter().map(|t| t.map_or(0.0, |t| t.curvature)).collect();
