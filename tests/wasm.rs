@@ -314,7 +314,7 @@ fn params_go_out_and_come_back_with_the_same_names() {
     let p = Simulation::new(nested).unwrap().params().unwrap();
     assert_eq!(get(&get(&p, "body"), "maxDisplacement").as_f64(), Some(6.0));
     assert_eq!(get(&get(&p, "controls"), "lateral-force").as_f64(), Some(50.0));
-    assert_eq!(get(&get(&p, "variant"), "bendingFrame").as_string().as_deref(), Some("body"));
+    assert_eq!(get(&get(&p, "variant"), "bendingFrame").as_f64(), Some(0.0));
     let e = |json: &str| message(Simulation::new(js_sys::JSON::parse(json).unwrap()).err().expect("an error"));
     assert_eq!(
         e(r#"{"body": {"half_width": 1}}"#),
@@ -328,7 +328,7 @@ fn params_go_out_and_come_back_with_the_same_names() {
     assert_eq!(e(r#"{"body": 3}"#), "invalid body = 3: valid range is an object with length, height, halfWidth, maxDisplacement, mass, friction, gravity");
     assert_eq!(e(r#"{"controls": {"bending": 9}}"#), "invalid bending = 9: valid range is [-2, 2] rad");
     let m = e(r#"{"variant": {"bendingFrame": "sideways"}}"#);
-    assert!(m.starts_with("invalid parameters: unknown variant `sideways`"), "{m}");
+    assert!(m.starts_with("invalid parameters: ") && m.contains("sideways") && m.contains("a share from 0 (body) to 1 (segment)"), "{m}");
     assert!(e(r#"{"lateral_force": 1}"#).starts_with("unknown parameter 'lateral_force': valid names are propulsion, bending, lateral-force"));
 }
 
