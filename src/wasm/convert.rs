@@ -49,6 +49,11 @@ fn model_keys(given: &JsValue, schema: &JsValue, path: &str) -> Result<JsValue, 
     }
     if schema.as_f64().is_some() && given.as_f64().is_none() {
         let leaf = path.rsplit('.').next().unwrap_or(path);
+        // The bending frame is a share that also takes its names ('segment', 'body'): serde reads
+        // them (params::bending_frame), and names the valid ones for any other text.
+        if leaf == "bendingFrame" && given.as_string().is_some() {
+            return Ok(given.clone());
+        }
         let range = spec_by_name(&model_key(leaf)).map_or("a number".to_string(), |s| format!("a number in {}", s.range_text()));
         return Err(js_err(format!("invalid {path} = {}: valid range is {range}", js_text(given))));
     }
