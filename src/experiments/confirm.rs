@@ -8,7 +8,9 @@
 //! - a maximum has also been refined (`refine`): first on a local grid `REFINE_FACTOR` times
 //!   finer than the sweep's, one sweep step either side on every axis the sweep varies; then on a
 //!   stencil at +-`NEIGHBOURHOOD` of the maximum's value on every swept axis, moving to a
-//!   neighbour that holds and turns more than `IMPROVEMENT` more sharply, until none does.
+//!   neighbour that holds and turns more than `IMPROVEMENT` more sharply, until none does. It
+//!   climbs from each of up to `MAX_STARTS` hills of the grid, so that a lower grid cell on
+//!   another hill whose summit is higher is not missed.
 
 use crate::experiments::memo;
 use crate::experiments::sweep::{self, linspace, CellResult, Kind, SweepSpec};
@@ -29,6 +31,12 @@ pub const NEIGHBOURHOOD: f64 = 0.07;
 pub const IMPROVEMENT: f64 = 0.02;
 /// Stencil rounds at most.
 pub const MAX_ROUNDS: usize = 12;
+/// Refinement starts from at most this many hills of the grid (`refine`).
+pub const MAX_STARTS: usize = 3;
+/// A further start must turn within this fraction of the grid's best, as swept.
+pub const START_WITHIN: f64 = 0.15;
+/// Cells within this many sweep steps of a start on every swept axis are on its hill.
+pub const STARTS_APART: f64 = 2.0;
 /// The largest axial shift a refinement may reach (cm): the sweeps' range.
 pub const MAX_AXIAL_SHIFT: f64 = 1.8;
 
@@ -155,22 +163,47 @@ fn local(kind: Kind, setup: &Setup, c: &CellResult, steps: Steps, values: &dyn F
     }
 }
 
-/// Confirm and refine the maximum of `cells` (a sweep of `kind` run with `setup`, with spacing
-/// `steps`) among the cells `keep` admits; the refined cells must pass `keep` too (a speed band,
-/// say). None if no cell holds.
-pub fn refine(
-    kind: Kind,
-    setup: &Setup,
-    cells: &[CellResult],
-    steps: Steps,
-    keep: &(dyn Fn(&CellResult) -> bool + Sync),
-) -> Result<Option<Confirmed>, ParamError> {
-    let (start, mut runs) = best_holding(setup, cells.iter().filter(|c| keep(c)))?;
-    let Some((grid, grid_settled)) = start else { return Ok(None) };
-    let (mut best, mut best_settled) = (grid.clone(), grid_settled);
-    let (mut rounds, mut converged) = (0, false);
-    // Round 0: the finer grid, one sweep step either side; then the stencils, until no
-    // neighbour within NEIGHBOURHOOD holds and turns more than IMPROVEMENT more sharply.
+/// Whether `a` lies within `STARTS_APART` sweep steps of `b` on every axis the sweep varies:
+/// the same hill of the grid, which one refinement climbs.
+fn same_hill(a: &CellResult, b: &CellResult, steps: Steps) -> bool {
+    let near = |x: f64, y: f64, step: f64| (x - y).abs() <= STARTS_APART * step;
+    let (ca, cb) = (&a.cell.controls, &b.cell.controls);
+    near(ca.propulsion, cb.propulsion, steps.propulsion)
+        && near(a.cell.intensity, b.cell.intensity, steps.intensity)
+        && steps.axial_shift.is_none_or(|da| near(ca.axial_shift, cb.axial_shift, da))
+        && match (steps.s, a.cell.s, b.cell.s) {
+            (Some(ds), Some(sa), Some(sb)) => near(sa, sb, ds),
+            _ => true,
+        }
+}
+
+/// Where refinement starts: the best cell that holds, then up to `MAX_STARTS - 1` more, each
+/// the best that holds on another hill of the grid and turns within `START_WITHIN` of the best
+/// as swept. Also the confirming runs it took.
+fn starts<'a>(setup: &Setup, cells: impl Iterator<Item = &'a CellResult>, steps: Steps) -> Result<(Vec<Held<'a>>, usize), ParamError> {
+    let mut ranked: Vec<(&CellResult, f64)> = cells.filter_map(|c| Some((c, c.steady_curvature()?))).filter(|(_, k)| *k > 0.0).collect();
+    ranked.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cell.index.cmp(&b.0.cell.index)));
+    let (mut found, mut runs): (Vec<Held>, usize) = (Vec::new(), 0);
+    for (c, k) in ranked {
+        if found.len() == MAX_STARTS || found.first().is_some_and(|(b, _)| k < (1.0 - START_WITHIN) * b.steady_curvature().unwrap_or(0.0)) {
+            break;
+        }
+        if found.iter().any(|(s, _)| same_hill(c, s, steps)) {
+            continue;
+        }
+        runs += 1;
+        if let Some(k2) = holds(setup, c)? {
+            found.push((c, k2));
+        }
+    }
+    Ok((found, runs))
+}
+
+/// Climb from one start: round 0 the finer grid, one sweep step either side; then the stencils,
+/// until no neighbour within NEIGHBOURHOOD holds and turns more than IMPROVEMENT more sharply.
+fn climb(kind: Kind, setup: &Setup, (start, settled): Held, steps: Steps, keep: &(dyn Fn(&CellResult) -> bool + Sync)) -> Result<Confirmed, ParamError> {
+    let (mut best, mut best_settled) = (start.clone(), settled);
+    let (mut rounds, mut converged, mut runs) = (0, false, 0);
     while rounds <= MAX_ROUNDS && !converged {
         let first = rounds == 0;
         rounds += 1;
@@ -189,7 +222,30 @@ pub fn refine(
             None => converged = !first,
         }
     }
-    Ok(Some(Confirmed { grid: grid.clone(), grid_settled, best, best_settled, rounds, converged, runs }))
+    Ok(Confirmed { grid: start.clone(), grid_settled: settled, best, best_settled, rounds, converged, runs })
+}
+
+/// Confirm and refine the maximum of `cells` (a sweep of `kind` run with `setup`, with spacing
+/// `steps`) among the cells `keep` admits; the refined cells must pass `keep` too (a speed band,
+/// say). Refinement climbs from each of the grid's leading hills (`starts`, in parallel) and
+/// keeps the sharpest summit; `grid` is the grid's best cell that holds. None if no cell holds.
+pub fn refine(
+    kind: Kind,
+    setup: &Setup,
+    cells: &[CellResult],
+    steps: Steps,
+    keep: &(dyn Fn(&CellResult) -> bool + Sync),
+) -> Result<Option<Confirmed>, ParamError> {
+    use rayon::prelude::*;
+    let (starts, tried) = starts(setup, cells.iter().filter(|c| keep(c)), steps)?;
+    let Some(&(grid, grid_settled)) = starts.first() else { return Ok(None) };
+    let climbs: Vec<Confirmed> = starts.into_par_iter().map(|s| climb(kind, setup, s, steps, keep)).collect::<Result<_, _>>()?;
+    let runs = tried + climbs.iter().map(|c| c.runs).sum::<usize>();
+    let rounds = climbs.iter().map(|c| c.rounds).sum();
+    let converged = climbs.iter().all(|c| c.converged);
+    // The sharpest summit; the first (the grid's best hill) on a tie.
+    let top = climbs.into_iter().reduce(|a, b| if b.best.steady_curvature() > a.best.steady_curvature() { b } else { a }).expect("one start");
+    Ok(Some(Confirmed { grid: grid.clone(), grid_settled, rounds, converged, runs, ..top }))
 }
 
 /// A point of a confirmed envelope: the best cell of one speed bin that holds.
@@ -347,8 +403,11 @@ mod tests {
     #[test]
     fn a_refined_maximum_holds_and_no_neighbour_within_seven_percent_turns_more_sharply() {
         // Bending at about 3-5 cm/s with a = 1 cm on a coarse grid (0.5 rad steps): the grid
-        // misses the sharpest turn, which lies between its intensities.
-        let spec = single_grid(Strategy::Bending, (120.0, 180.0), 2, 5, &[1.0], Params::default());
+        // misses the sharpest turn, which lies between its intensities. Each limb pushes in its
+        // segment's frame, a reading whose sharp bending turns lie between those steps.
+        let mut base = Params::default();
+        base.variant.bending_frame = crate::model::params::bending_frame::SEGMENT;
+        let spec = single_grid(Strategy::Bending, (120.0, 180.0), 2, 5, &[1.0], base);
         let setup = Setup::of(&spec);
         let cells = sweep::run(&spec, None, &|_, _| {}).unwrap();
         let m = refine(spec.kind, &setup, &cells, steps_of(&spec, false), &|_| true).unwrap().expect("a maximum");
@@ -363,7 +422,7 @@ mod tests {
         let c = m.best.cell.controls;
         for f0 in [0.93, 1.0, 1.07].map(|x| x * c.propulsion) {
             for delta in [0.93, 1.0, 1.07].map(|x| x * c.bending) {
-                let q = Params { controls: Controls { propulsion: f0, bending: delta, ..c }, ..Params::default() };
+                let q = Params { controls: Controls { propulsion: f0, bending: delta, ..c }, ..base };
                 let o = protocol::run(&q, &Protocol::for_params(&q)).unwrap();
                 let Some(k) = o.steady_curvature() else { continue };
                 let long = protocol::run(&q, &setup.confirming(&q)).unwrap().steady_curvature();
