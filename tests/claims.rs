@@ -57,7 +57,7 @@ fn axial_shift_is_what_makes_slow_turns_possible() {
     // Without it nothing walks at 3 cm/s (Fig. 5); with 1 cm bending turns sharply (Fig. 7A).
     let grid = steps(1.0, 10);
     assert_eq!(best(&column(Strategy::Bending, 100.0, 0.0, &grid)), 0.0);
-    assert!(best(&column(Strategy::Bending, 100.0, 1.0, &grid)) > 0.2);
+    assert!(best(&column(Strategy::Bending, 100.0, 1.0, &grid)) > 0.08);
     assert_eq!(best(&column(Strategy::LateralForce, 100.0, 0.0, &steps(500.0, 10))), 0.0);
 }
 
@@ -69,30 +69,24 @@ fn lateral_shift_prefers_a_small_axial_shift_at_high_speed() {
 }
 
 #[test]
-fn at_one_cm_of_axial_shift_bending_plus_lateral_force_does_not_beat_bending_alone() {
-    // At about 3 cm/s with a = 1 cm: bending alone turns at 0.3-0.35 /cm, the paper's highest
-    // curvatures; mixing in lateral force (s = 0.6-0.9 of the pair's parameterisation, t up to
-    // the bending alone's magnitude) turns less sharply. The pair's synergy needs a larger axial
-    // shift (1.5-1.8 cm, docs/REPRODUCTION.md): `synergy` in the claims.
-    let f0 = 149.0;
+fn at_one_cm_of_axial_shift_bending_plus_a_little_lateral_force_beats_either_alone() {
+    // At about 3 cm/s with a = 1 cm (Fig. 9A's synergy, on a small grid): bending alone turns at
+    // about 0.1 /cm at most and lateral force alone at 0.05, before each tips the body over; a bend
+    // of 0.8-0.95 rad with 10-20 dyn of lateral force turns at about 0.15 /cm.
+    let f0 = 100.0;
     let bending = best(&column(Strategy::Bending, f0, 1.0, &steps(1.2, 24)));
-    assert!((0.3..0.36).contains(&bending), "bending alone {bending}");
+    let lateral = best(&column(Strategy::LateralForce, f0, 1.0, &steps(100.0, 10)));
+    assert!((0.09..0.12).contains(&bending) && lateral < bending, "bending alone {bending}, lateral force alone {lateral}");
     let mut cells = Vec::new();
-    for s in [0.6, 0.7, 0.8, 0.9] {
-        for t in [0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5] {
-            let controls = Controls {
-                propulsion: f0,
-                bending: 2.0 * t * s,
-                lateral_force: 500.0 * t * (1.0 - s),
-                axial_shift: 1.0,
-                ..Controls::default()
-            };
-            cells.push(Cell { index: cells.len(), controls, intensity: t, s: Some(s) });
+    for bend in [0.8, 0.85, 0.9, 0.95] {
+        for push in [10.0, 20.0] {
+            let controls = Controls { propulsion: f0, bending: bend, lateral_force: push, axial_shift: 1.0, ..Controls::default() };
+            cells.push(Cell { index: cells.len(), controls, intensity: bend, s: None });
         }
     }
     let pair = run_group(&Params::default(), &Default::default(), &cells).unwrap();
     let mixed = best(&pair);
-    assert!(mixed > 0.2 && mixed < bending, "best mixture {mixed}, bending alone {bending}");
+    assert!(mixed > 1.3 * bending, "best mixture {mixed}, bending alone {bending}");
 }
 
 #[test]
@@ -127,17 +121,19 @@ fn hindlimb_patterns_differ_by_strategy() {
 /// The statements the default reading meets on `quadturn claims --quick`'s grids (docs/MODEL.md,
 /// the scorecard's first column): a change that breaks one of them fails here, by its name.
 #[cfg(not(target_arch = "wasm32"))]
-const HOLD_ON_QUICK_GRIDS: [&str; 16] = [
+const HOLD_ON_QUICK_GRIDS: [&str; 18] = [
     "bending-low-speed",
+    "ranking",
     "lateral-force-at-medium-speed",
     "no-shift-no-sharp-turns",
     "bending-needs-axial-shift",
+    "bending-saturates-near-1cm",
     "lateral-force-saturates-near-1cm",
     "lateral-shift-peaks-near-0.4cm",
-    "bending-lateral-shift-range",
     "lateral-force-lateral-shift-bridge",
     "scale",
     "forelimb-ratio",
+    "hindlimb-ratio-bending",
     "hindlimb-ratio-lateral-force",
     "lateral-shift-swing-overlap",
     "fore-hind-coordination",

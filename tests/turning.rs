@@ -12,7 +12,7 @@ fn each_strategy_turns_left_where_the_paper_says_it_works() {
     // Body bending at low speed (about 3 cm/s), lateral force at medium speed (10 cm/s),
     // lateral shift at high speed (25 cm/s), each with the axial shift of Fig. 7.
     let cases = [
-        ("bending", controls(100.0, 0.5, 0.0, 0.0, 1.0), 0.1),
+        ("bending", controls(100.0, 0.8, 0.0, 0.0, 1.0), 0.08),
         ("lateral force", controls(330.0, 0.0, 150.0, 0.0, 1.0), 0.05),
         ("lateral shift", controls(850.0, 0.0, 0.0, 0.3, 0.4), 0.02),
     ];

@@ -44,14 +44,14 @@ const FAST: Regime = Regime::Turn { low: 15.0, high: 40.0 };
 pub const PRESETS: [Preset; 5] = [
     Preset { id: "straight", name: "Straight walking", regime: Regime::Straight, controls: c(330.0, 0.0, 0.0, 0.0, 1.0),
         description: "About 10 cm/s with a 1 cm axial shift: a symmetric lateral-sequence walk (LH, LF, RH, RF), three paws down most of the time." },
-    Preset { id: "bending-slow", name: "Bending at low speed", regime: SLOW, controls: c(100.0, 0.5, 0.0, 0.0, 1.0),
-        description: "About 2.4 cm/s: bending the body 0.5 rad turns sharply (radius about 5 cm); the paper's best strategy below 5 cm/s." },
+    Preset { id: "bending-slow", name: "Bending at low speed", regime: SLOW, controls: c(100.0, 0.8, 0.0, 0.0, 1.0),
+        description: "About 2.9 cm/s: bending the body 0.8 rad turns sharply (radius about 11 cm); the paper's best strategy below 5 cm/s." },
     Preset { id: "lateral-force-medium", name: "Lateral force at medium speed", regime: MEDIUM, controls: c(330.0, 0.0, 200.0, 0.0, 1.0),
         description: "About 9 cm/s: 200 dyn pushed sideways by each forelimb in stance; the paper's best strategy at 5-15 cm/s." },
     Preset { id: "lateral-shift-fast", name: "Lateral shift at high speed", regime: FAST, controls: c(850.0, 0.0, 0.0, 0.44, 0.4),
         description: "About 22 cm/s: every paw lands 0.44 cm to the right, so propulsion pushes left (radius about 11 cm); the paper's best strategy at 15-40 cm/s, with 0.4 cm axial shift." },
-    Preset { id: "bending-lateral-force", name: "Bending plus lateral force", regime: SLOW, controls: c(100.0, 0.4, 10.0, 0.0, 1.0),
-        description: "About 2.6 cm/s: 0.4 rad of bending with 10 dyn of lateral force turns sharper than the same bend alone (radius about 5.2 cm against 6.3 cm); a stronger bend alone gets as sharp." },
+    Preset { id: "bending-lateral-force", name: "Bending plus lateral force", regime: SLOW, controls: c(100.0, 0.8, 20.0, 0.0, 1.0),
+        description: "About 2.8 cm/s: 0.8 rad of bending with 20 dyn of lateral force turns sharper than either alone (radius about 6.8 cm against 11 cm for the bend alone); no bend alone at this leg force gets as sharp." },
 ];
 
 /// The preset with this id.

@@ -767,7 +767,7 @@ mod tests {
         let mut base = Params::default();
         base.body.mass = 300.0;
         base.numerics.dt = 0.001;
-        base.variant.bending_frame = crate::model::params::bending_frame::BODY;
+        base.variant.bending_frame = crate::model::params::bending_frame::SEGMENT;
         let odd = SweepSpec { propulsion: vec![10.0, 50.0, 100.0], base, ..spec() };
         let long = SweepSpec { strides: Strides { settle: 40.0, ..Strides::default() }, ..spec() };
         assert!(grid_text(&long).ends_with(" strides=8,6,40,8"), "{}", grid_text(&long));
@@ -779,7 +779,7 @@ mod tests {
         let odd = SweepSpec { propulsion: vec![10.0, 50.0, 100.0], base, ..spec() };
         assert_eq!(
             grid_text(&odd),
-            "kind=bending+lateral-force propulsion=10,50,100 intensity=0:1:3 s=0.25,0.75 axial-shift=0.4,1 base=mass:300,dt:0.001,bending-frame:0"
+            "kind=bending+lateral-force propulsion=10,50,100 intensity=0:1:3 s=0.25,0.75 axial-shift=0.4,1 base=mass:300,dt:0.001,bending-frame:1"
         );
     }
 

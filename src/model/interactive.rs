@@ -469,8 +469,8 @@ mod tests {
 
     #[test]
     fn a_fall_is_judged_fallen() {
-        // 0.5 rad of bending at 330 dyn falls (the protocol: support lost during settling).
-        let (j, _) = judged(c(330.0, 0.5, 0.0, 1.0), 30.0);
+        // 1.5 rad of bending at 330 dyn falls (the protocol: support lost during settling).
+        let (j, _) = judged(c(330.0, 1.5, 0.0, 1.0), 30.0);
         assert_eq!((j.verdict, j.curvature), (Verdict::Fallen, None), "{j:?}");
     }
 

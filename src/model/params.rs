@@ -67,6 +67,10 @@ pub mod bending_frame {
     pub const SEGMENT: f64 = 1.0;
     /// All limbs push in the single body frame.
     pub const BODY: f64 = 0.0;
+    /// The default: the body's frame, the share that meets the most of the paper's statements
+    /// (docs/MODEL.md, the scorecard); the bent targets alone give the push its "slight lateral
+    /// components".
+    pub const DEFAULT: f64 = BODY;
     /// The valid range, as error messages give it.
     pub const RANGE: &str = "a share from 0 (body) to 1 (segment), or one of segment, body";
 
@@ -125,7 +129,7 @@ pub struct Variant {
     /// Reference of the extension limit. Default hybrid.
     pub displacement_reference: DisplacementReference,
     /// Share of its segment's turn (delta/2) by which a limb's propulsion is turned under
-    /// bending: 1 the segment's frame, 0 the body's (`bending_frame`).
+    /// bending: 1 the segment's frame, 0 the body's (`bending_frame`). Default 0.
     #[serde(deserialize_with = "bending_frame::deserialize")]
     pub bending_frame: f64,
     /// COM position under bending. Default mass centre.
@@ -180,7 +184,7 @@ impl Default for Variant {
     fn default() -> Self {
         Variant {
             displacement_reference: DisplacementReference::Hybrid,
-            bending_frame: bending_frame::SEGMENT,
+            bending_frame: bending_frame::DEFAULT,
             bending_com: BendingCom::MassCentre,
         }
     }

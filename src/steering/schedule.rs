@@ -543,10 +543,10 @@ pub fn examples() -> Vec<(&'static str, &'static str, &'static str, &'static str
         (
             "slow-bend-speed-up",
             "Slow down, bend, speed up",
-            "Walk at about 20 cm/s, slow to about 4 cm/s, turn sharply with 0.35 rad of bending (radius about 9 cm), straighten and speed up again, as animals do around a sharp turn.",
+            "Walk at about 20 cm/s, slow to about 4 cm/s, turn sharply with 0.9 rad of bending (radius about 11 cm), straighten and speed up again, as animals do around a sharp turn.",
             r#"{"steps": [
   {"t": 3, "set": {"propulsion": 150}, "ramp": 1},
-  {"t": 5, "set": {"bending": 0.35}, "ramp": 1},
+  {"t": 5, "set": {"bending": 0.9}, "ramp": 1},
   {"t": 11, "set": {"bending": 0}, "ramp": 1},
   {"t": 12.5, "set": {"propulsion": 700}, "ramp": 2}
 ]}"#,

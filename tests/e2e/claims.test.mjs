@@ -135,12 +135,13 @@ test('T3. each rival is fair: its strategy\'s sharpest steady turn on its slider
       // The same controls less one strategy: the model's own, with that one off.
       const off = Object.entries(s.rival.controls);
       assert.ok(off.length === 1 && off[0][1] === 0, `step ${s.id}: the rival switches one strategy off: ${JSON.stringify(s.rival.controls)}`);
-      // "In this model a stronger bend alone gets as sharp": the sharpest bend alone at this
-      // leg force turns at least as sharply as the pair.
+      // "Sharper than either alone" (Fig. 9A): no bend alone on the bending slider's steps, and
+      // no lateral force alone on its, turns as sharply as the pair at this leg force.
       const pair = steady(model);
-      const alone = steps('bending').filter((v) => v > ghost.bending).map((v) => ({ value: v, curvature: steady({ ...ghost, bending: v }) })).find((b) => b.curvature >= pair);
-      assert.ok(alone, `step ${s.id}: no stronger bend alone turns as sharply as the pair's ${pair} /cm`);
-      seen.push(`${s.id}: the same bend alone; a stronger bend alone, ${alone.value} rad, ${alone.curvature.toFixed(4)} /cm >= the pair's ${pair.toFixed(4)}`);
+      const bend = sharpest({ ...model, 'lateral-force': 0 }, 'bending');
+      const push = sharpest({ ...model, bending: 0 }, 'lateral-force');
+      assert.ok(pair > 1.1 * bend.curvature && pair > 1.1 * push.curvature, `step ${s.id}: the pair's ${pair} /cm against the sharpest bend alone (${bend.value} rad, ${bend.curvature}) and lateral force alone (${push.value} dyn, ${push.curvature})`);
+      seen.push(`${s.id}: the pair ${pair.toFixed(4)} /cm; the sharpest bend alone ${bend.value} rad, ${bend.curvature.toFixed(4)}; lateral force alone ${push.value} dyn, ${push.curvature.toFixed(4)}`);
       continue;
     }
     const others = Object.fromEntries(['bending', 'lateral-force', 'lateral-shift'].map((n) => [n, n === name ? 0 : ghost[n]]));
