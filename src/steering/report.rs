@@ -62,7 +62,7 @@ pub fn write(out: &Path) -> Result<String, String> {
         let used: Vec<String> = r.configuration_time.iter().map(|(k, t)| format!("{k} {t:.1}")).collect();
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{:.3},{:.2},{},{}",
+            "{},{},{},{},{},{},{},{},{:.3},{:.2},{:.1},{}",
             r.cruise,
             r.course,
             r.policy,
@@ -78,7 +78,7 @@ pub fn write(out: &Path) -> Result<String, String> {
         );
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} / {} | {:.2} | {:.1} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} / {} | {:.2} | {:.1} | {:.1} | {} |",
             r.cruise,
             r.course,
             r.policy,
