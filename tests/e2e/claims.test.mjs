@@ -182,9 +182,11 @@ test('T4. the prediction step\'s set-up does one of the things it offers, run fr
 test('T5. the figures\' shared colour scale holds every steady turn of the regenerated figures', async () => {
   const { SHARED_SCALE } = await load('js/figures/heatmap.js');
   const file = path.join(ROOT, 'docs/figures/maxima.csv');
-  const [header, ...rows] = fs.readFileSync(file, 'utf8').trim().split('\n').map((l) => l.split(','));
+  // The identity line (# quadturn-figures ...) comes before the header.
+  const [header, ...rows] = fs.readFileSync(file, 'utf8').trim().split('\n').filter((l) => !l.startsWith('#')).map((l) => l.split(','));
   const cols = ['grid_curvature', 'grid_settled', 'curvature', 'settled_curvature'].map((c) => header.indexOf(c));
   const top = Math.max(...rows.flatMap((r) => cols.map((i) => Math.abs(Number(r[i]))).filter(Number.isFinite)));
+  assert.ok(cols.every((i) => i >= 0) && rows.length > 0 && Number.isFinite(top) && top > 0, `maxima.csv read: columns ${cols}, ${rows.length} rows, top ${top}`);
   const scale = SHARED_SCALE / Q.parameterTable().find((r) => r.name === 'length').default;
   assert.ok(top <= scale, `the sharpest steady turn of docs/figures/maxima.csv, ${top} /cm, is beyond the shared scale's ${scale} /cm (heatmap.js SHARED_SCALE)`);
   console.log(`figures scale: 0 to ${scale} /cm shared; the sharpest steady turn in maxima.csv ${top.toFixed(4)} /cm`);

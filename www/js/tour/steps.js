@@ -31,7 +31,7 @@ export const STEPS = [
   {
     id: 'medium',
     preset: 'lateral-force-medium',
-    rival: { controls: { 'lateral-force': 0, bending: 0.3 }, strategy: 'bending', tipsOver: true },
+    rival: { controls: { 'lateral-force': 0, bending: 1.05 }, strategy: 'bending', tipsOver: true },
   },
   {
     id: 'fast',
