@@ -1,14 +1,16 @@
 //! Python values into the layer types. Names come from the parameter table, in Python's
 //! spelling (`lateral_force`) or the CLI's (`lateral-force`); numbers must be real numbers
-//! (not text, not bool) and are checked by the table and `Params::validate`; every
-//! `ParamError` is raised as `ValueError` in its one style, naming the parameter as the caller
-//! spelt it and quoting the value as given.
+//! (not text, not bool) and are checked by the table and `Params::validate`; the protocol's
+//! phase lengths (`warmup_strides` ...) by `Strides::validate`, the check behind the CLI's
+//! `--warmup-strides` ...; every `ParamError` is raised as `ValueError` in its one style, naming
+//! the parameter as the caller spelt it and quoting the value as given.
 
 use crate::readings;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyString};
 use quadturn::model::params::{spec_by_name, Group, ParamError, ParamId, Params, TABLE};
+use quadturn::model::protocol::Strides;
 use quadturn::output::{did_you_mean, shortened};
 use std::fmt::Display;
 
@@ -49,10 +51,12 @@ pub fn number(name: &str, obj: &Bound<'_, PyAny>, range: &str) -> PyResult<f64> 
 /// Which table rows a front-door function takes as keyword arguments.
 #[derive(Clone, Copy, PartialEq)]
 pub enum Accept {
-    /// Controls, body, numerics and the readings (run, Simulation).
-    Everything,
-    /// Body, numerics and the readings: a sweep sets the controls itself.
-    AllButControls,
+    /// Controls, body, numerics, the readings and the protocol's phases (run).
+    Run,
+    /// Body, numerics, the readings and the protocol's phases: a sweep sets the controls itself.
+    Sweep,
+    /// Controls, body, numerics and the readings (a new Simulation, which runs no protocol).
+    Simulation,
     /// The controls alone (a running Simulation's new controls).
     ControlsOnly,
 }
@@ -60,11 +64,51 @@ pub enum Accept {
 impl Accept {
     fn takes(self, group: Group) -> bool {
         match self {
-            Accept::Everything => true,
-            Accept::AllButControls => group != Group::Controls,
+            Accept::Run | Accept::Simulation => true,
+            Accept::Sweep => group != Group::Controls,
             Accept::ControlsOnly => group == Group::Controls,
         }
     }
+
+    fn takes_protocol(self) -> bool {
+        matches!(self, Accept::Run | Accept::Sweep)
+    }
+}
+
+/// A phase of the protocol (`protocol::Strides`) as a keyword argument: the CLI's option name
+/// (`settle-strides`), its valid range, and its field.
+struct Phase {
+    name: String,
+    range: String,
+    field: fn(&mut Strides) -> &mut f64,
+}
+
+impl Phase {
+    fn py_name(&self) -> String {
+        py_name(&self.name)
+    }
+}
+
+/// The protocol's phases, named and bounded as `Strides::validate` states them (the check the
+/// CLI's `--warmup-strides` ... go through): each phase set to NaN, which no range holds, makes
+/// it say its name and range, so that neither is written down twice.
+fn phases() -> Vec<Phase> {
+    let fields: [fn(&mut Strides) -> &mut f64; 4] = [|s| &mut s.warmup, |s| &mut s.ramp, |s| &mut s.settle, |s| &mut s.measure];
+    fields
+        .into_iter()
+        .map(|field| {
+            let mut s = Strides::default();
+            *field(&mut s) = f64::NAN;
+            let (name, range) = s.validate().err().map(|e| (e.name, e.range)).unwrap_or_default();
+            Phase { name, range, field }
+        })
+        .collect()
+}
+
+/// The protocol's phase arguments in Python's spelling: `warmup_strides`, `ramp_strides`,
+/// `settle_strides`, `measure_strides`.
+pub fn phase_names() -> Vec<String> {
+    phases().iter().map(Phase::py_name).collect()
 }
 
 /// One value the caller gave, kept to quote it back in an error.
@@ -77,6 +121,8 @@ struct Given {
 /// Parameters read from keyword arguments, with what was given for each.
 pub struct Parsed {
     pub params: Params,
+    /// The protocol's phases (the default unless a `run` or `sweep` was given them).
+    pub strides: Strides,
     given: Vec<Given>,
 }
 
@@ -109,16 +155,19 @@ impl Parsed {
 pub fn accepted_names(accept: Accept) -> Vec<String> {
     let rows = TABLE.iter().filter(|s| accept.takes(s.group)).map(|s| py_name(s.name));
     let readings = readings::names().iter().filter(|_| accept != Accept::ControlsOnly).map(|n| n.to_string());
-    rows.chain(readings).collect()
+    let protocol = if accept.takes_protocol() { phase_names() } else { Vec::new() };
+    rows.chain(readings).chain(protocol).collect()
 }
 
-/// Parameters from keyword arguments: table names (either spelling) and readings; a value of
-/// None means the table's default. Each value is checked as it is read, then all of them
-/// together (`Params::validate`: the lateral shift against the half width, the axial shift
-/// against D).
+/// Parameters from keyword arguments: table names (either spelling), readings and, for a run or
+/// a sweep, the protocol's phases; a value of None means the default. Each value is checked as
+/// it is read, then all of them together (`Params::validate`: the lateral shift against the
+/// half width, the axial shift against D).
 pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResult<Parsed> {
-    let mut parsed = Parsed { params: Params::default(), given: Vec::new() };
+    let mut parsed = Parsed { params: Params::default(), strides: Strides::default(), given: Vec::new() };
     let mut chosen: Vec<(String, String)> = Vec::new();
+    let phases = if accept.takes_protocol() { phases() } else { Vec::new() };
+    let mut phases_given: Vec<(String, String)> = Vec::new();
     let Some(kwargs) = kwargs else { return Ok(parsed) };
     for (key, value) in kwargs.iter() {
         let key: String = key.extract().map_err(|_| value_error(format!("parameter names are text, not {}", given_text(&key))))?;
@@ -126,7 +175,18 @@ pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResu
             continue;
         }
         let spec = spec_by_name(&key).filter(|s| accept.takes(s.group));
-        if let Some(spec) = spec {
+        let phase = phases.iter().find(|p| p.py_name() == py_name(&key));
+        if let Some(phase) = phase {
+            if let Some((_, first)) = phases_given.iter().find(|(n, _)| *n == phase.py_name()) {
+                return Err(value_error(format!("{} given twice (as {first} and {key}): give each parameter once", phase.py_name())));
+            }
+            phases_given.push((phase.py_name(), key.clone()));
+            let v = number(&key, &value, &phase.range)?;
+            let mut next = parsed.strides;
+            *(phase.field)(&mut next) = v;
+            next.validate().map_err(|e| invalid(&key, &value, &e.range))?;
+            parsed.strides = next;
+        } else if let Some(spec) = spec {
             if let Some(g) = parsed.given.iter().find(|g| g.id == spec.id) {
                 return Err(value_error(format!("{} given twice (as {} and {key}): give each parameter once", py_name(spec.name), g.key)));
             }
@@ -160,7 +220,7 @@ pub fn params_from(kwargs: Option<&Bound<'_, PyDict>>, accept: Accept) -> PyResu
             })?;
         } else {
             let what = match (accept, spec_by_name(&key).is_some() || readings::is_reading(&key)) {
-                (Accept::AllButControls, true) => format!("'{key}' is a control, set by the sweep itself"),
+                (Accept::Sweep, true) => format!("'{key}' is a control, set by the sweep itself"),
                 (Accept::ControlsOnly, true) => format!("'{key}' is not a control: the body, dt and the readings are fixed when a Simulation is made"),
                 _ => {
                     let names = accepted_names(accept);

@@ -90,17 +90,19 @@ mod _quadturn {
     }
 
     /// One run of the paper's protocol (`quadturn.run` documents it): `values` by parameter
-    /// name, `duration` the total simulated time (s) or None for the protocol's own, `footfalls`
-    /// whether to return the footfall record (as columns).
+    /// name (and the protocol's phases in strides, `settle_strides` ...), `duration` the total
+    /// simulated time (s) or None for the phases' own, `footfalls` whether to return the
+    /// footfall record (as columns).
     #[pyfunction]
     #[pyo3(signature = (values=None, duration=None, footfalls=true))]
     fn run<'py>(py: Python<'py>, values: Option<&Bound<'py, PyDict>>, duration: Option<&Bound<'py, PyAny>>, footfalls: bool) -> PyResult<Bound<'py, PyDict>> {
-        let parsed = params_from(values, Accept::Everything)?;
+        let parsed = params_from(values, Accept::Run)?;
         if !parsed.has(ParamId::Propulsion) {
             return Err(value_error(format!("missing propulsion: valid range is {}", spec(ParamId::Propulsion).range_text())));
         }
         parsed.validate()?;
-        let default = Protocol::for_params(&parsed.params);
+        // As `quadturn run` builds it: the phases in strides, then scaled to the duration.
+        let default = Protocol::in_strides(&parsed.params, &parsed.strides);
         // The protocol itself words the duration's range.
         let range = default.scaled_to(f64::NAN).map_or_else(|e| e.range, |_| String::new());
         let protocol = match optional_number("duration", duration, &range)? {

@@ -75,7 +75,7 @@ impl Simulation {
     #[new]
     #[pyo3(signature = (*, warm_up=false, **parameters))]
     fn new(py: Python<'_>, warm_up: bool, parameters: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let parsed = params_from(parameters, Accept::Everything)?;
+        let parsed = params_from(parameters, Accept::Simulation)?;
         Ok(Simulation { sim: build(py, &parsed, warm_up)? })
     }
 

@@ -13,6 +13,7 @@ use crate::interrupt::{check, interruptible};
 use pyo3::exceptions::{PyOSError, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
+use pythonize::pythonize;
 use quadturn::experiments::sweep::{self, CellResult, Kind, Strategy, SweepSpec};
 use quadturn::experiments::sweep_file::{self, axis_error, MAX_VALUES};
 use quadturn::model::params::{spec, ParamError, ParamId};
@@ -103,9 +104,10 @@ fn missing(name: &str, form: &str) -> PyErr {
     value_error(format!("missing {name}: valid range is {form}"))
 }
 
-/// What the Python `quadturn.sweep` and `quadturn.merge` return: the kind's label, the columns,
-/// the CLI's CSV text.
-pub type SweepOut<'py> = (String, Bound<'py, PyDict>, String);
+/// What the Python `quadturn.sweep` returns: the kind's label, the columns, the CLI's CSV text,
+/// and the protocol's phases in strides (`Strides` by its field names: warmup, ramp, settle,
+/// measure).
+pub type SweepOut<'py> = (String, Bound<'py, PyDict>, String, Bound<'py, PyAny>);
 
 /// A grid value out of its parameter's range, naming the axis as the caller gave it:
 /// `invalid intensity = (0, 600, 8): valid range is [-500, 500] dyn for lateral_force
@@ -173,7 +175,7 @@ pub fn run_sweep<'py>(
     let axial_given = given(axial_shift).ok_or_else(|| missing("axial_shift", &axial_form))?;
     let axial = grid("axial_shift", &axial_given).map_err(|_| invalid("axial_shift", &axial_given, &axial_form))?;
     let shard = given(shard).map(|x| self::shard(&x)).transpose()?;
-    let base = params_from(options, Accept::AllButControls)?;
+    let base = params_from(options, Accept::Sweep)?;
     base.validate()?;
     let spec = SweepSpec {
         kind,
@@ -182,7 +184,7 @@ pub fn run_sweep<'py>(
         s: weights,
         axial_shift: axial,
         base: base.params,
-        strides: Default::default(),
+        strides: base.strides,
     };
     if let Some(e) = axis_error(&spec) {
         let given = match e.axis {
@@ -200,7 +202,7 @@ pub fn run_sweep<'py>(
         Stopped::Py(e) => e,
     })?;
     // The file `quadturn sweep` writes for this grid and shard: identity line, header, rows.
-    Ok((spec.kind.label(), columns(py, &results)?, sweep_file::render(&spec, shard, &results, false)))
+    Ok((spec.kind.label(), columns(py, &results)?, sweep_file::render(&spec, shard, &results, false), pythonize(py, &spec.strides)?))
 }
 
 enum Stopped {
@@ -224,15 +226,19 @@ fn run_interruptibly(py: Python<'_>, spec: &SweepSpec, shard: Option<(usize, usi
     }
 }
 
+/// What the Python `quadturn.merge` gets back: the merged sweep's label, columns and CSV text,
+/// the merged file in the shards' format (the CSV again for CSV shards), and the phases in
+/// strides its identity line records.
+pub type MergeOut<'py> = (String, Bound<'py, PyDict>, String, String, Bound<'py, PyAny>);
+
 /// Shards put back together with the CLI's checks: `files` as (name, text), all CSV or all JSON
-/// (`json`). Returns the merged sweep's label, columns and CSV text, and the merged file in that
-/// format (the CSV again for CSV shards).
+/// (`json`).
 #[pyfunction]
-pub fn merge_files<'py>(py: Python<'py>, files: Vec<(String, String)>, json: bool) -> PyResult<(String, Bound<'py, PyDict>, String, String)> {
+pub fn merge_files<'py>(py: Python<'py>, files: Vec<(String, String)>, json: bool) -> PyResult<MergeOut<'py>> {
     let merged = py.detach(|| sweep_file::merge(&files, json)).map_err(value_error)?;
     let file = sweep_file::read("the merged sweep", &merged).map_err(|e| PyRuntimeError::new_err(format!("{e} (a bug: please report it)")))?;
     let csv = if json { sweep_file::render(&file.spec, None, &file.results, false) } else { merged.clone() };
-    Ok((file.spec.kind.label(), columns(py, &file.results)?, csv, merged))
+    Ok((file.spec.kind.label(), columns(py, &file.results)?, csv, merged, pythonize(py, &file.spec.strides)?))
 }
 
 /// Write `text` to `path` as the CLI writes its files: whole or not at all, a symbolic link

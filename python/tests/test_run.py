@@ -127,7 +127,7 @@ def test_bad_input_names_parameter_value_and_range(kwargs, message):
 
 
 def test_unknown_names_list_the_valid_ones():
-    with pytest.raises(ValueError, match=r"^unknown parameter 'lateral': valid names are propulsion, bending, lateral_force, .*, dt, displacement_reference, bending_frame, bending_com$"):
+    with pytest.raises(ValueError, match=r"^unknown parameter 'lateral': valid names are propulsion, bending, lateral_force, .*, dt, displacement_reference, bending_frame, bending_com, warmup_strides, ramp_strides, settle_strides, measure_strides$"):
         quadturn.run(propulsion=330, lateral=1)
 
 

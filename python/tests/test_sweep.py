@@ -186,5 +186,5 @@ def test_bad_input_names_parameter_value_and_range(kwargs, message):
 
 
 def test_controls_are_swept_not_options():
-    with pytest.raises(ValueError, match=r"^'bending' is a control, set by the sweep itself: valid names are length, height, .*, bending_com$"):
+    with pytest.raises(ValueError, match=r"^'bending' is a control, set by the sweep itself: valid names are length, height, .*, bending_com, warmup_strides, ramp_strides, settle_strides, measure_strides$"):
         quadturn.sweep(strategy="lateral_force", propulsion=(300, 600, 2), intensity=(0, 100, 2), axial_shift=1, bending=0.5)

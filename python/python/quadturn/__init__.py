@@ -23,6 +23,11 @@ Parameters are named as in Python (``lateral_force``); the CLI's names (``latera
 are accepted too, e.g. ``run(**{"lateral-force": 100, "propulsion": 330})``. Bad input raises
 ``ValueError`` naming the parameter, the value as given and the valid range.
 
+``run`` and ``sweep`` take the protocol's phase lengths in strides, as the CLI's
+``--warmup-strides`` ... do: ``warmup_strides``, ``ramp_strides``, ``settle_strides`` and
+``measure_strides`` (default 8, 6, 4 and 8). ``settle_strides=40``, ten times the settle with
+the ramp unchanged, checks a cell the way the figures confirm a maximum.
+
 Sweeps run on every core. ``RAYON_NUM_THREADS`` (read at each sweep) caps the number of
 threads, e.g. ``RAYON_NUM_THREADS=1`` on a shared machine. Each sweep has a thread pool of its
 own, so a process forked after one (``multiprocessing`` with the fork start method, Linux's
@@ -104,6 +109,11 @@ def run(
     axial_shift: Optional[Number] = None,
     duration: Optional[Number] = None,
     footfalls: bool = True,
+    *,
+    warmup_strides: Optional[Number] = None,
+    ramp_strides: Optional[Number] = None,
+    settle_strides: Optional[Number] = None,
+    measure_strides: Optional[Number] = None,
     **options: Any,
 ) -> Dict[str, Any]:
     """One run of the paper's protocol: steady straight walking at ``propulsion``, the turning
@@ -118,9 +128,17 @@ def run(
             default 0.
         axial_shift: posterior shift a of every touchdown (cm), [0, 2]; default 0.
         duration: total simulated time (s), (0, 100000]; default: the protocol's, long enough
-            for 26 strides at this speed (warm-up, ramp, settle, measure: 8, 6, 4, 8).
+            for 26 strides at this speed (warm-up, ramp, settle, measure: 8, 6, 4, 8). Given,
+            it scales every phase by the same factor.
         footfalls: return the footfall record (as numpy columns, a few dozen bytes an event);
             False leaves it out (``None``).
+        warmup_strides, ramp_strides, settle_strides, measure_strides: the protocol's phases
+            in strides of the straight walk, as the CLI's ``--warmup-strides`` ...: straight
+            walking with the axial shift on (default 8), the turning asymmetry ramped in (6),
+            full asymmetry not yet measured (4), and measured (8). Each in [0, 10000] strides,
+            the measured one in [3, 10000]; fractions allowed; None means the default.
+            ``settle_strides=40`` is the figures' confirmation: ten times the settle, the ramp
+            (and so its rate) unchanged. ``protocol`` in the result gives the phases in s.
         **options: the body of Table 1 (``length``, ``height``, ``half_width``,
             ``max_displacement``, ``mass``, ``friction``, ``gravity``), the step ``dt`` (s),
             and the readings ``displacement_reference`` (touchdown | nominal_target),
@@ -134,7 +152,8 @@ def run(
         consecutive LF touchdowns, RF for right turns), ``curvature_spread`` (1/cm),
         ``stride_frequency`` (Hz), ``duty_factors`` (LF, RF, LH, RH), ``duty_ratio_fore`` and
         ``duty_ratio_hind`` (inner over outer), ``strides_measured``, ``duration`` (s),
-        ``protocol`` (phase lengths, s), ``params`` (every parameter used), and any field the
+        ``protocol`` (phase lengths, s: warmup, ramp, settle, measure; the strides above times
+        the straight walk's stride period), ``params`` (every parameter used), and any field the
         model adds later; plus ``steady_curvature`` (the curvature if the run is stable and
         steady, else None: the model's verdict) and ``footfalls``: every touchdown and liftoff,
         in time order, as a dict of numpy columns of one row per event: ``limb`` (LF, RF, LH,
@@ -155,6 +174,10 @@ def run(
         "lateral_force": lateral_force,
         "lateral_shift": lateral_shift,
         "axial_shift": axial_shift,
+        "warmup_strides": warmup_strides,
+        "ramp_strides": ramp_strides,
+        "settle_strides": settle_strides,
+        "measure_strides": measure_strides,
     }
     values.update(options)
     if not isinstance(footfalls, bool):
@@ -207,16 +230,23 @@ class SweepResult(Dict[str, np.ndarray]):
     spread at most 0.2 |k| + 0.005 /cm), NaN otherwise: the model's verdict, computed in Rust.
 
     ``len(result)`` is the number of columns, as for any mapping; ``result.n_cells`` the number
-    of cells. ``to_csv()`` gives the CLI's file, byte for byte, and ``merge`` puts shards back
-    together.
+    of cells; ``result.strides`` the protocol's phases the cells ran with. ``to_csv()`` gives
+    the CLI's file, byte for byte, and ``merge`` puts shards back together.
     """
 
     label: str
     """The sweep's kind as the CLI names it: a strategy, ``a+b`` (pair), ``a-vs-b`` (opposed)."""
 
-    def __init__(self, label: str, columns: Dict[str, np.ndarray], csv: str) -> None:
+    strides: Dict[str, float]
+    """The protocol's phases in strides every cell ran with: ``warmup``, ``ramp``, ``settle``,
+    ``measure`` (``sweep(settle_strides=...)`` and the like; default 8, 6, 4, 8). The CSV's
+    identity line records them too (``strides=8,6,40,8``) when they are not the default, so that
+    only shards of the same protocol merge."""
+
+    def __init__(self, label: str, columns: Dict[str, np.ndarray], csv: str, strides: Dict[str, float]) -> None:
         super().__init__(columns)
         self.label = label
+        self.strides = dict(strides)
         self._csv = csv
 
     def __missing__(self, name: str) -> np.ndarray:
@@ -267,7 +297,7 @@ class SweepResult(Dict[str, np.ndarray]):
 
     def __reduce__(self) -> Any:
         # Pickled as what it is made of, for a result coming back from another process.
-        return (SweepResult, (self.label, dict(self), self._csv))
+        return (SweepResult, (self.label, dict(self), self._csv, self.strides))
 
 
 class Executor(Protocol):
@@ -310,10 +340,10 @@ def merge(
         as_json = os.fspath(out).lower().endswith(".json")
     else:
         as_json = all(text.lstrip("\ufeff \t\r\n").startswith("{") for _, text in files)
-    label, columns, csv, merged = _quadturn.merge_files(files, as_json)
+    label, columns, csv, merged, strides = _quadturn.merge_files(files, as_json)
     if out is not None:
         _quadturn.write_file(os.fspath(out), merged)
-    return SweepResult(label, columns, csv)
+    return SweepResult(label, columns, csv, strides)
 
 
 def sweep(
@@ -329,6 +359,10 @@ def sweep(
     shard: Optional[Union[Tuple[int, int], str]] = None,
     shards: Optional[int] = None,
     executor: Optional[Executor] = None,
+    warmup_strides: Optional[Number] = None,
+    ramp_strides: Optional[Number] = None,
+    settle_strides: Optional[Number] = None,
+    measure_strides: Optional[Number] = None,
     **options: Any,
 ) -> SweepResult:
     """Run the paper's protocol on every cell of a grid, on every core (the GIL is released;
@@ -359,7 +393,10 @@ def sweep(
         shards, executor: run the sweep as ``shards`` shards, each ``executor.submit(sweep, ...,
             shard=(k, shards))``, and merge them: a ``concurrent.futures.ProcessPoolExecutor``
             (with the ``spawn`` context), a ``dask.distributed.Client``, or anything with that
-            ``submit``.
+            ``submit``. Every shard runs with the same protocol phases and options.
+        warmup_strides, ramp_strides, settle_strides, measure_strides: the protocol's phases in
+            strides, as for ``run`` and the CLI's ``--warmup-strides`` ...; the result's
+            ``strides`` and its CSV identity line record them.
         **options: body, ``dt`` and readings, as for ``run``.
 
     Returns:
@@ -370,6 +407,7 @@ def sweep(
         ValueError: bad grid or parameter, naming it, the value as given and the valid range.
         KeyboardInterrupt: Ctrl-C, within a second; nothing is returned.
     """
+    phases = dict(warmup_strides=warmup_strides, ramp_strides=ramp_strides, settle_strides=settle_strides, measure_strides=measure_strides)
     if shards is not None or executor is not None:
         if shard is not None:
             raise ValueError(f"shard = {shard!r} is for one shard; shards and executor run them all")
@@ -378,9 +416,9 @@ def sweep(
         if isinstance(shards, bool) or not isinstance(shards, int) or not 1 <= shards <= 100000:
             raise ValueError(f"invalid shards = {shards!r}: valid range is a whole number from 1 to 100000")
         grid = dict(strategy=strategy, pair=pair, opposed=opposed, propulsion=propulsion, intensity=intensity, t=t, s=s, axial_shift=axial_shift)
-        futures = [executor.submit(sweep, **grid, shard=(k, shards), **options) for k in range(1, shards + 1)]
+        futures = [executor.submit(sweep, **grid, shard=(k, shards), **phases, **options) for k in range(1, shards + 1)]
         return merge([f.result() for f in futures])
-    label, columns, csv = _quadturn.run_sweep(
+    label, columns, csv, strides = _quadturn.run_sweep(
         strategy=strategy,
         pair=pair,
         opposed=opposed,
@@ -390,6 +428,6 @@ def sweep(
         s=s,
         axial_shift=axial_shift,
         shard=shard,
-        options=options,
+        options={**phases, **options},
     )
-    return SweepResult(label, columns, csv)
+    return SweepResult(label, columns, csv, strides)

@@ -36,9 +36,12 @@ FIGURE_SPEED_BIN: float
 
 def parameters() -> List[Dict[str, Any]]: ...
 def strategies() -> List[Dict[str, Any]]: ...
-def run(values: Optional[Mapping[str, Any]] = None, duration: Optional[Any] = None, footfalls: bool = True) -> Dict[str, Any]: ...
-def merge_files(files: Sequence[Tuple[str, str]], json: bool) -> Tuple[str, Dict[str, np.ndarray], str, str]:
-    """Shards as (name, text) merged with the CLI's checks: label, columns, CSV, merged file."""
+def run(values: Optional[Mapping[str, Any]] = None, duration: Optional[Any] = None, footfalls: bool = True) -> Dict[str, Any]:
+    """One run of the protocol: ``values`` are parameters, readings and the phases in strides
+    (``settle_strides`` ...) by name."""
+def merge_files(files: Sequence[Tuple[str, str]], json: bool) -> Tuple[str, Dict[str, np.ndarray], str, str, Dict[str, float]]:
+    """Shards as (name, text) merged with the CLI's checks: label, columns, CSV, merged file,
+    the phases in strides (warmup, ramp, settle, measure)."""
 def write_file(path: str, text: str) -> None:
     """Write a file as the CLI does: whole or not at all, links followed, streams in place."""
 def cli(argv: Sequence[str]) -> int:
@@ -55,7 +58,9 @@ def run_sweep(
     axial_shift: Any = None,
     shard: Any = None,
     options: Optional[Mapping[str, Any]] = None,
-) -> Tuple[str, Dict[str, np.ndarray], str]: ...
+) -> Tuple[str, Dict[str, np.ndarray], str, Dict[str, float]]:
+    """A sweep: label, columns, CSV, the phases in strides (``options`` may set them as
+    ``settle_strides`` ...)."""
 
 @final
 class Simulation:
