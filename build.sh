@@ -124,6 +124,10 @@ build_web() {
     cp -R www/index.html www/style.css www/play-area.css www/js dist/
     # The element, its declarations and styles, and a companion page that uses it.
     cp www/quadturn-sim.js www/quadturn-sim.d.ts www/quadturn-sim.css www/embed-example.html www/embed-example.css dist/
+    # The full sweep's verdicts on the paper's statements (quadturn claims), as the CLI wrote
+    # them: the Tour shows each step's (www/js/tour/claims.js).
+    mkdir -p dist/data
+    cp docs/claims/claims.json dist/data/
     wasm-bindgen --target web --remove-name-section --remove-producers-section \
         --out-dir dist/pkg target/wasm32-unknown-unknown/wasm/quadturn.wasm
     # The package's types: wasm-bindgen's declarations with the data objects of

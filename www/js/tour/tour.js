@@ -3,11 +3,15 @@
 // run off-screen) and, for a comparison, a ghost of the rival beside it at the same moment.
 // Both sets of measures stand side by side in the panel, and the comparison is worded from what
 // the model measures, never from a number written here. The last step asks the class to
-// predict, sets the model up paused and, once it has run, says what it did.
+// predict, sets the model up paused and, once it has run, says what it did. Each step that
+// stands for statements of `quadturn claims` says what the model's full sweep found for them
+// (claims.js), from the file the page ships.
 
 import { STEPS } from './steps.js';
 import { TURNING } from '../controls/labels.js';
 import { radiusText, verdictText } from '../play/measures.js';
+import { SOURCE } from '../i18n/locales.js';
+import { loadClaims, sweepVerdict } from './claims.js';
 
 /** A turn this much sharper than its rival (curvature ratio) reads as sharper. */
 const SHARPER = 1.05;
@@ -82,10 +86,15 @@ export class Tour {
     this.shown = null; // the step whose regime is on the model
     this.said = null; // the key of the result as last worded
     this.low = null; // the prediction step's low-speed turn
+    this.claims = null; // the full sweep's verdicts (claims.js), once loaded; null without them
     this.$('tour-prev').addEventListener('click', () => this.go(this.i - 1));
     this.$('tour-next').addEventListener('click', () => this.go(this.i + 1));
     this.$('tour-show').addEventListener('click', () => this.run());
     this.go(0);
+    loadClaims().then((claims) => {
+      this.claims = claims;
+      this.sweep();
+    });
   }
 
   get step() {
@@ -111,6 +120,7 @@ export class Tour {
       propulsion: i18n.qty(this.setUpControls(s).propulsion, 0, 'dyn'),
     } : {};
     this.$('tour-claim').textContent = i18n.t(`tour.${s.id}.claim`, args);
+    this.sweep();
     this.$('tour-watch').textContent = i18n.t('tour.look', { look: i18n.t(`tour.${s.id}.look`, args) });
     this.$('tour-show').textContent = i18n.t(s.predict ? 'tour.setUp' : 'tour.show');
     this.$('tour-result').textContent = '';
@@ -119,6 +129,44 @@ export class Tour {
     this.predictForm(s.predict);
     this.$('tour-prev').disabled = this.i === 0;
     this.$('tour-next').disabled = this.i === this.steps.length - 1;
+  }
+
+  /** The full sweep's verdict on the step's statements, when the page has it; in English, on
+   * demand (the info button), each statement's words in the paper, the rule and what was
+   * measured: the CLI's English, which a translated page does not show. */
+  sweep() {
+    const box = this.$('tour-sweep');
+    const found = sweepVerdict(this.claims, this.step.claims);
+    this.$('tour-sweep-info').hidePopover?.();
+    box.hidden = !found;
+    if (!found) {
+      delete box.dataset.verdict;
+      return;
+    }
+    const i18n = this.i18n;
+    box.dataset.verdict = found.verdict;
+    i18n.render(this.$('tour-sweep-line'), 'tour.sweep', { verdict: found.verdict });
+    const english = i18n.locale === SOURCE;
+    this.$('tour-sweep-about').hidden = !english;
+    const list = this.$('tour-sweep-statements');
+    list.replaceChildren();
+    if (!english) return;
+    for (const c of found.statements) {
+      const dl = document.createElement('dl');
+      const row = (label, key, args) => {
+        const dt = document.createElement('dt');
+        const dd = document.createElement('dd');
+        dt.textContent = i18n.t(label);
+        if (key) i18n.render(dd, key, args);
+        else dd.textContent = args;
+        dl.append(dt, dd);
+      };
+      row('tour.sweep.id', 'tour.sweep.statement', c);
+      row('tour.sweep.paper', 'tour.sweep.quote', c);
+      row('tour.sweep.rule', null, c.rule);
+      row('tour.sweep.measured', null, c.measured);
+      list.append(dl);
+    }
   }
 
   predictForm(p) {
