@@ -8,6 +8,8 @@
 // claim must hold there as the Tour words it, and each rival must be fair: the sharpest steady
 // turn its strategy makes on its slider's steps at that leg force and axial shift (by the
 // figures' protocol). When the model changes, a failure here names the step that is stale.
+// The page ships the full sweep's verdicts (docs/claims/claims.json, `quadturn claims`) as
+// dist/data/claims.json, and each step that states a claim names the statements it stands for.
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
@@ -188,4 +190,39 @@ test('T5. the figures\' shared colour scale holds every steady turn of the regen
   const scale = SHARED_SCALE / Q.parameterTable().find((r) => r.name === 'length').default;
   assert.ok(top <= scale, `the sharpest steady turn of docs/figures/maxima.csv, ${top} /cm, is beyond the shared scale's ${scale} /cm (heatmap.js SHARED_SCALE)`);
   console.log(`figures scale: 0 to ${scale} /cm shared; the sharpest steady turn in maxima.csv ${top.toFixed(4)} /cm`);
+});
+
+test('T6. the page ships the full sweep\'s verdicts byte for byte, every statement a step names is in them, and a step reads the weakest verdict of its statements', async () => {
+  const shipped = path.join(DIST, 'data/claims.json');
+  assert.ok(fs.existsSync(shipped), `${shipped}: the web build copies docs/claims/claims.json there`);
+  const source = fs.readFileSync(path.join(ROOT, 'docs/claims/claims.json'));
+  assert.ok(fs.readFileSync(shipped).equals(source), `${shipped} is not byte for byte docs/claims/claims.json`);
+  const { readClaims, sweepVerdict, VERDICTS } = await load('js/tour/claims.js');
+  const json = JSON.parse(source.toString('utf8'));
+  const claims = readClaims(json);
+  assert.equal(claims.size, json.claims.length, `every statement of the file has an id and a verdict among ${VERDICTS.join(', ')}`);
+  const seen = [];
+  for (const s of STEPS) {
+    if (s.predict) {
+      assert.equal(s.claims, undefined, 'the prediction step states no claim of the paper');
+      continue;
+    }
+    assert.ok(Array.isArray(s.claims) && s.claims.length, `step ${s.id} states a claim and names no statement of quadturn claims`);
+    for (const id of s.claims) assert.ok(claims.has(id), `step ${s.id}: no statement "${id}" in docs/claims/claims.json (${[...claims.keys()].join(', ')})`);
+    const found = sweepVerdict(claims, s.claims);
+    assert.equal(found.verdict, json.claims.find((c) => c.id === s.claims[0]).verdict);
+    seen.push(`${s.id}: ${s.claims.join(', ')} ${found.verdict}`);
+  }
+  // The verdict of several statements is the weakest; a missing one, or no file, gives none.
+  const some = readClaims({ claims: [{ id: 'a', verdict: 'holds' }, { id: 'b', verdict: 'partly' }, { id: 'c', verdict: 'fails' }, { id: 'd', verdict: 'maybe' }, { verdict: 'holds' }] });
+  assert.deepEqual([...some.keys()], ['a', 'b', 'c'], 'statements without an id or a known verdict are left out');
+  assert.equal(sweepVerdict(some, ['a', 'b']).verdict, 'partly');
+  assert.equal(sweepVerdict(some, ['a', 'c', 'b']).verdict, 'fails');
+  assert.equal(sweepVerdict(some, ['a']).verdict, 'holds');
+  assert.equal(sweepVerdict(some, ['a', 'd']), null);
+  assert.equal(sweepVerdict(some, []), null);
+  assert.equal(sweepVerdict(null, ['a']), null);
+  assert.equal(readClaims(null).size, 0);
+  assert.equal(readClaims({ claims: 'no' }).size, 0);
+  console.log(`tour statements: ${seen.join('; ')}`);
 });

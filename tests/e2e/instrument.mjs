@@ -9,8 +9,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
 import {
-  TEST_TIMEOUT, base, loadPage, withPage, text, readNumber, value, sleep, waitFor, setSlider, goScreen, fastForward, mode,
+  TEST_TIMEOUT, DIST, base, loadPage, withPage, text, readNumber, value, sleep, waitFor, setSlider, goScreen, fastForward, mode,
 } from './harness.mjs';
 
 /** Is the element's box wholly inside the window? */
@@ -278,6 +280,72 @@ test('I4. the Tour shows: each regime from its settled gait with its rival besid
     assert.equal(new Set(places).size, 1, `Previous and Next stay in place: ${places.join(' ')}`);
     console.log(`tour:\n  ${said.join('\n  ')}`);
   }, { clock: true, viewport: { width: 1366, height: 768 } });
+});
+
+test('I4b. each Tour step that states a claim shows the verdict docs/claims/claims.json has for its statements; in English the CLI\'s words on demand, in German the line only; without the file, no line and the Tour works', { timeout: TEST_TIMEOUT }, async () => {
+  const file = JSON.parse(fs.readFileSync(path.join(DIST, 'data/claims.json'), 'utf8'));
+  const { STEPS } = await import(pathToFileURL(path.join(DIST, 'js/tour/steps.js')).href);
+  const words = {
+    en: { holds: 'holds', partly: 'holds in part', fails: 'does not hold' },
+    de: { holds: 'trifft zu', partly: 'trifft zum Teil zu', fails: 'trifft nicht zu' },
+  };
+  const line = { en: (v) => `The model's full sweep (quadturn claims): ${words.en[v]}.`, de: (v) => `Der volle Sweep des Modells (quadturn claims): ${words.de[v]}.` };
+  const said = [];
+  for (const locale of ['en', 'de']) {
+    await withPage(`?locale=${locale}#tour`, async ({ page }) => {
+      await waitFor(() => page.isVisible('#tour-sweep'), 5000, { label: 'the full sweep\'s line', page });
+      for (const [i, s] of STEPS.entries()) {
+        if (!s.claims) {
+          assert.equal(await page.isVisible('#tour-sweep'), false, `step ${s.id} states no claim: no line`);
+        } else {
+          const statements = s.claims.map((id) => file.claims.find((c) => c.id === id));
+          const want = ['fails', 'partly', 'holds'].find((v) => statements.some((c) => c.verdict === v));
+          assert.equal(await text(page, 'tour-sweep-line'), line[locale](want), `step ${s.id} (${s.claims.join(', ')})`);
+          assert.ok(await inView(page, '#tour-sweep-line'), `step ${s.id}: the line in the window`);
+          assert.equal(await page.isVisible('#tour-sweep-about'), locale === 'en', 'the CLI\'s English words on demand in English only');
+          if (locale === 'en') {
+            await page.click('#tour-sweep-about');
+            assert.equal(await page.isVisible('#tour-sweep-info'), true, 'the info button opens the detail');
+            const detail = await text(page, 'tour-sweep-info');
+            for (const c of statements) {
+              for (const part of [c.id, c.paper, c.rule, c.measured]) assert.ok(detail.includes(part), `step ${s.id}: "${part}" in the detail: ${detail}`);
+            }
+            await page.keyboard.press('Escape');
+            assert.equal(await page.isVisible('#tour-sweep-info'), false, 'Escape closes it');
+          } else {
+            assert.equal(await page.$eval('#tour-sweep-statements', (e) => e.textContent), '', 'no English detail in a German page');
+          }
+          said.push(`${locale} ${s.id}: ${await text(page, 'tour-sweep-line')}`);
+        }
+        if (i < STEPS.length - 1) await page.click('#tour-next');
+      }
+    });
+  }
+  // The line follows the file, whatever it holds (here the first step's statement fails); and
+  // without the file the Tour is as before, with no line and no error of its own.
+  const { page, close, errors } = await loadPage('#tour');
+  try {
+    const first = STEPS[0].claims[0];
+    const edited = { ...file, claims: file.claims.map((c) => (c.id === first ? { ...c, verdict: 'fails' } : c)) };
+    await page.route('**/data/claims.json', (route) => route.fulfill({ status: 200, contentType: 'application/json', body: JSON.stringify(edited) }));
+    await page.reload();
+    await waitFor(async () => (await page.isVisible('#tour-sweep')) && (await text(page, 'tour-sweep-line')) === line.en('fails'), 20_000, { label: `${first}: "does not hold", as the file now says`, page });
+    await page.unroute('**/data/claims.json');
+    await page.route('**/data/claims.json', (route) => route.fulfill({ status: 404, body: 'not here' }));
+    await page.reload();
+    await waitFor(() => page.evaluate(() => document.body?.dataset.ready === '1'), 20_000, { label: 'the page again', page });
+    await sleep(500);
+    assert.equal(await page.isVisible('#tour-sweep'), false, 'no line without the file');
+    await page.click('#tour-next');
+    assert.match(await text(page, 'tour-title'), /\S/);
+    assert.equal(await page.isVisible('#tour-sweep'), false, 'no line without the file');
+    assert.ok(errors.some((e) => /claims\.json/.test(e)), `the file was missing: ${errors.join('; ')}`);
+    const own = errors.filter((e) => !/claims\.json/.test(e));
+    assert.deepEqual(own, [], 'no error but the missing file\'s own');
+  } finally {
+    await close();
+  }
+  console.log(`tour verdicts:\n  ${said.join('\n  ')}`);
 });
 
 // ---------------------------------------------------------------- 5. a class's devices

@@ -8,7 +8,9 @@
 // where the canvas, the sliders, the time controls and the measures are. With DOCS=1 it also
 // writes the README's pictures into docs/ at 1366 x 768. LOCALE=de (or es, fr, zh-CN) takes
 // them in that language (the files are named with it); ONLY=projector-1024 keeps the viewports
-// whose name has it; FIGURE=1 computes a 10 x 10 panel on the Figures screen first.
+// whose name has it; FIGURE=1 computes a 10 x 10 panel on the Figures screen first. TOUR=1
+// takes every step of the Tour after "Show me" (and the full sweep's detail open, where the
+// locale shows it) at 1024x768, 1366x768 and on an 820x1180 tablet, with the panel's fit.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -161,10 +163,38 @@ async function states() {
   }
 }
 
+/** Each step of the Tour after "Show me", and its sweep detail, at the sizes it must fit. */
+async function tourSteps() {
+  const sizes = VIEWPORTS.filter((v) => ['projector-1024x768', 'laptop-1366x768', 'tablet-820x1180'].includes(v.name));
+  for (const vp of sizes) {
+    const { page, context } = await open(vp, '#tour', { clock: true });
+    const steps = await page.$eval('#tour-count', (e) => Number(/(\d+)\D*$/.exec(e.textContent)[1]));
+    for (let i = 1; i <= steps; i++) {
+      await page.click('#tour-show');
+      await fastForward(page, 3);
+      const panel = await page.$eval('#screen-tour', (e) => ({ bottom: Math.round(e.getBoundingClientRect().bottom), scrolls: e.scrollHeight > e.clientHeight + 1 }));
+      const name = `${process.env.LOCALE ? `${process.env.LOCALE}-` : ''}tour-${vp.name}-step${i}`;
+      await page.screenshot({ path: path.join(OUT, `${name}.png`) });
+      const r = await fitReport(page);
+      const sweep = await page.$$eval('#tour-sweep', (l) => (l[0] && !l[0].hidden ? l[0].querySelector('p').textContent : ''));
+      console.log(`${name}: "${sweep}"; page ${r.scrollWidth}x${r.scrollHeight} in ${r.innerWidth}x${r.innerHeight}; panel bottom ${panel.bottom}${panel.scrolls ? ', panel scrolls' : ''}`);
+      if (await page.isVisible('#tour-sweep-about')) {
+        await page.click('#tour-sweep-about');
+        await page.screenshot({ path: path.join(OUT, `${name}-detail.png`) });
+        await page.keyboard.press('Escape');
+      }
+      if (i < steps) await page.click('#tour-next');
+    }
+    await context.close();
+  }
+}
+
 try {
+  if (process.env.TOUR) await tourSteps();
   if (process.env.DOCS) await docs();
   if (process.env.STATES) await states();
-  for (const vp of VIEWPORTS.filter((v) => !process.env.ONLY || v.name.includes(process.env.ONLY))) {
+  // TOUR=1 takes the Tour's pictures only.
+  for (const vp of VIEWPORTS.filter((v) => !process.env.TOUR && (!process.env.ONLY || v.name.includes(process.env.ONLY)))) {
     for (const projector of [false, true]) {
       if (projector && vp.touch) continue;
       for (const screen of SCREENS) {
@@ -192,7 +222,7 @@ try {
     }
   }
   // The embed in a 640 x 400 iframe on a plain page.
-  {
+  if (!process.env.TOUR) {
     const { page, context } = await open({ width: 900, height: 600 }, '');
     await page.goto(`http://127.0.0.1:${server.address().port}/embed-host.html?src=${encodeURIComponent('sub/path/index.html?embed=1&controls=bending,propulsion&speed=2')}`);
     const frame = await (await page.waitForSelector('iframe')).contentFrame();
