@@ -289,7 +289,7 @@ test('I4b. each Tour step that states a claim shows the verdict docs/claims/clai
     en: { holds: 'holds', partly: 'holds in part', fails: 'does not hold' },
     de: { holds: 'trifft zu', partly: 'trifft zum Teil zu', fails: 'trifft nicht zu' },
   };
-  const line = { en: (v) => `The model's full sweep (quadturn claims): ${words.en[v]}.`, de: (v) => `Der volle Sweep des Modells (quadturn claims): ${words.de[v]}.` };
+  const line = { en: (v) => `Full sweep (quadturn claims): ${words.en[v]}.`, de: (v) => `Der volle Sweep des Modells (quadturn claims): ${words.de[v]}.` };
   const said = [];
   for (const locale of ['en', 'de']) {
     await withPage(`?locale=${locale}#tour`, async ({ page }) => {

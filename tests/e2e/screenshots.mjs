@@ -10,7 +10,8 @@
 // them in that language (the files are named with it); ONLY=projector-1024 keeps the viewports
 // whose name has it; FIGURE=1 computes a 10 x 10 panel on the Figures screen first. TOUR=1
 // takes every step of the Tour after "Show me" (and the full sweep's detail open, where the
-// locale shows it) at 1024x768, 1366x768 and on an 820x1180 tablet, with the panel's fit.
+// locale shows it) at 1024x768 (also in projector mode), 1366x768 and on an 820x1180 tablet,
+// with the panel's fit.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -166,8 +167,8 @@ async function states() {
 /** Each step of the Tour after "Show me", and its sweep detail, at the sizes it must fit. */
 async function tourSteps() {
   const sizes = VIEWPORTS.filter((v) => ['projector-1024x768', 'laptop-1366x768', 'tablet-820x1180'].includes(v.name));
-  for (const vp of sizes) {
-    const { page, context } = await open(vp, '#tour', { clock: true });
+  for (const vp of [...sizes, { ...sizes[0], name: `${sizes[0].name}-projector`, projector: true }]) {
+    const { page, context } = await open(vp, `${vp.projector ? '?projector=1' : ''}#tour`, { clock: true });
     const steps = await page.$eval('#tour-count', (e) => Number(/(\d+)\D*$/.exec(e.textContent)[1]));
     for (let i = 1; i <= steps; i++) {
       await page.click('#tour-show');

@@ -139,12 +139,8 @@ export class Tour {
     const found = sweepVerdict(this.claims, this.step.claims);
     this.$('tour-sweep-info').hidePopover?.();
     box.hidden = !found;
-    if (!found) {
-      delete box.dataset.verdict;
-      return;
-    }
+    if (!found) return;
     const i18n = this.i18n;
-    box.dataset.verdict = found.verdict;
     i18n.render(this.$('tour-sweep-line'), 'tour.sweep', { verdict: found.verdict });
     const english = i18n.locale === SOURCE;
     this.$('tour-sweep-about').hidden = !english;

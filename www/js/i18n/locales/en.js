@@ -395,7 +395,7 @@ export default {
   'tour.measured.ghostUnsteady': 'Measured: the model turns steadily, radius {radius}; the ghost: {state}.',
   'tour.measured.sharper': 'Measured: the model turns {ratio} times as sharply as the ghost (their radii below).',
   'tour.measured.not': 'Measured: the ghost turns as sharply or more (their radii below): here the model does not show the claim.',
-  'tour.sweep': 'The model\'s full sweep (<code>quadturn claims</code>): {verdict, select, holds {holds} partly {holds in part} other {does not hold}}.',
+  'tour.sweep': 'Full sweep (<code>quadturn claims</code>): {verdict, select, holds {holds} partly {holds in part} other {does not hold}}.',
   'tour.sweep.about': 'How the full sweep judged it: the paper\'s words, the rule, what was measured',
   'tour.sweep.heading': 'What the full sweep measured',
   'tour.sweep.id': 'Statement',
