@@ -71,7 +71,8 @@ test('I1. the live readout applies the figures\' rule: a spin on the spot is nev
     const m = /^Turning steadily, radius ([\d.]+) cm left$/.exec(chip);
     assert.ok(m, chip);
     const k = await readNumber(page, 'out-curvature');
-    assert.ok(Math.abs(1 / k - Number(m[1])) < 0.06, `curvature ${k} /cm and radius ${m[1]} cm`);
+    // The curvature is shown to 0.001 /cm and the radius to 0.1 cm: they agree within both roundings.
+    assert.ok(Math.abs(1 / k - Number(m[1])) <= 0.05 + 0.0005 / (k * k), `curvature ${k} /cm and radius ${m[1]} cm`);
     assert.equal(await text(page, 'out-radius'), `${m[1]} cm left`);
     assert.equal(await page.getAttribute('.pa-state', 'data-state'), 'turning');
     assert.match(await text(page, 'preset-description'), /Started from the settled gait/);
@@ -100,7 +101,7 @@ test('I1. the live readout applies the figures\' rule: a spin on the spot is nev
 
 test('I2. after a fall no measure is shown, the reason is told once, beside the animal and not over it', { timeout: TEST_TIMEOUT }, async () => {
   for (const follow of [true, false]) {
-    await withPage('?speed=4&propulsion=330&bending=0.5', async ({ page }) => {
+    await withPage('?speed=4&propulsion=330&bending=1.5', async ({ page }) => {
       if (!follow) {
         await page.click('#view-toggle');
         await page.uncheck('#follow');
@@ -387,7 +388,7 @@ test('I5. on a tablet a sideways swipe anywhere does not navigate the page away 
 });
 
 test('I5b. a Goal that cannot start says so on the view, where it was tapped', { timeout: TEST_TIMEOUT }, async () => {
-  await withPage('?speed=4&propulsion=330&bending=0.5#steer', async ({ page }) => {
+  await withPage('?speed=4&propulsion=330&bending=1.5#steer', async ({ page }) => {
     for (let k = 0; k < 15 && !(await page.isVisible('#failure')); k++) await fastForward(page, 2);
     await page.click('#goal-tool');
     const v = await rect(page, '#view');
@@ -550,7 +551,7 @@ test('I8c. a small <quadturn-sim>: its state on one line, and a notice never ove
       el.id = 'small';
       Object.assign(el.style, { width: '520px', height: '340px' }); // CSSOM: the page's CSP allows no style attribute
       el.setAttribute('propulsion', '330');
-      el.setAttribute('bending', '0.5');
+      el.setAttribute('bending', '1.5');
       el.setAttribute('speed', '4');
       el.setAttribute('controls', 'bending,propulsion');
       document.querySelector('main').prepend(el);
@@ -576,7 +577,7 @@ test('I8c. a small <quadturn-sim>: its state on one line, and a notice never ove
 });
 
 test('I8d. "Turn less and reset" leads to a walking model, for falls from each strategy', { timeout: TEST_TIMEOUT }, async () => {
-  const falls = ['propulsion=330&bending=0.5', 'propulsion=330&lateral-force=300', 'propulsion=850&lateral-shift=0.8&axial-shift=0.4'];
+  const falls = ['propulsion=330&bending=1.5', 'propulsion=330&lateral-force=300', 'propulsion=850&lateral-shift=0.8&axial-shift=0.4'];
   const seen = [];
   for (const q of falls) {
     await withPage(`?speed=4&${q}`, async ({ page }) => {

@@ -549,9 +549,9 @@ test('P9. the simulation speed scales simulated time: 4x runs 4 times as fast as
 });
 
 test('P10. a fall is told in plain words on the view without moving anything; "Turn less" and "Reset" each lead to a walking model', { timeout: TEST_TIMEOUT }, async () => {
-  // 0.5 rad of bending at 330 dyn falls (quadturn run --propulsion 330 --bending 0.5 --axial-shift 1:
-  // support lost at 8.1 s); half of it, 0.25 rad, turns steadily (0.057 /cm).
-  await withPage('?speed=4&propulsion=330&bending=0.5#steer', async ({ page }) => {
+  // 1.5 rad of bending at 330 dyn falls (quadturn run --propulsion 330 --bending 1.5 --axial-shift 1:
+  // support lost at 8.0 s); half of it, 0.75 rad, turns steadily (0.073 /cm).
+  await withPage('?speed=4&propulsion=330&bending=1.5#steer', async ({ page }) => {
     const layout = () => page.evaluate(() => ['#view', '.pa-measures', '.pa-time', '#screen-steer'].map((s) => {
       const r = document.querySelector(s).getBoundingClientRect();
       return [Math.round(r.top), Math.round(r.left), Math.round(r.height)];
@@ -576,7 +576,7 @@ test('P10. a fall is told in plain words on the view without moving anything; "T
     await page.click('#recover-backoff');
     await fastForward(page, 0.2);
     // Half the turn stands in its trial run off-screen: that is what it takes.
-    assert.equal(Number(await value(page, 'ctl-bending')), 0.25, 'the turn halved');
+    assert.equal(Number(await value(page, 'ctl-bending')), 0.75, 'the turn halved');
     assert.match(await text(page, 'backoff-text'), /^The turn is down to half of what fell: that walked through a trial run of 40 s\.$/);
     assert.equal(await page.isVisible('#failure'), false);
     assert.ok((await readNumber(page, 'out-time')) < 1, 'from the start');

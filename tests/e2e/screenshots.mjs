@@ -138,7 +138,7 @@ async function states() {
     await context.close();
   }
   {
-    const { page, context } = await open(vp, '?speed=4&propulsion=330&bending=0.5', { clock: true });
+    const { page, context } = await open(vp, '?speed=4&propulsion=330&bending=1.5', { clock: true });
     for (let k = 0; k < 10 && !(await page.isVisible('#failure')); k++) await fastForward(page, 2);
     await shot(page, 'fall');
     await context.close();
