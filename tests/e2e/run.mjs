@@ -523,7 +523,9 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
     const st = await canvasStats(page, 'fig-heatmap');
     assert.ok(st.distinct >= 30, `#fig-heatmap has only ${st.distinct} distinct colours`);
 
-    // Cancel ends the workers and keeps the columns already done (whole columns of 40).
+    // Cancel ends the run and keeps the columns already done (whole columns of 40). Another
+    // axial shift: the workers, kept from the last run, would give its cells again at once.
+    await page.fill('#fig-axial-shift', '0.8');
     await page.click('#fig-run');
     await waitFor(async () => {
       const m = /^(\d+) \/ 1600 cells/.exec(await text(page, 'fig-status'));
@@ -540,7 +542,7 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
     assert.equal(sweepCsv(csv.bytes.toString('utf8')).rows.length, Number(kept[1]), 'the CSV holds the kept cells');
     console.log(`figures: ${cancelled}`);
 
-    // A worker's error comes back as an error, not silence.
+    // A worker's error comes back as an error, not silence; the worker stays for the next run.
     const message = await page.evaluate(async () => {
       const { SweepPool } = await import('./js/figures/sweep-pool.js');
       const pool = new SweepPool(2);
@@ -548,12 +550,14 @@ test('10. figures view: a 40 x 40 panel in Web Workers (timing)', { timeout: 120
         await pool.run({ kind: 'lateral-force', n: 2, axialShift: 5 }, 1, () => {});
         return 'resolved';
       } catch (e) {
-        return `col ${e.col}: ${e.message}`;
+        const after = [];
+        await pool.run({ kind: 'lateral-force', n: 2, axialShift: 0 }, 2, (col, results) => after.push(`${col}: ${results.length}`));
+        return `col ${e.col}: ${e.message}; then ${after.sort().join(', ')}`;
       } finally {
         pool.terminate();
       }
     });
-    assert.match(message, /^col 0: invalid axial-shift = 5: valid range is/, `the pool's rejection: ${message}`);
+    assert.match(message, /^col 0: invalid axial-shift = 5: valid range is .*; then 0: 2, 1: 2$/, `the pool's rejection: ${message}`);
     assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
   });
 });
@@ -607,6 +611,48 @@ async function dragOnView(page, from, dx, dy) {
   await page.mouse.move(from.x + dx, from.y + dy, { steps: 10 });
   await page.mouse.up();
 }
+
+const sweepWorkers = (page) => page.workers().filter((w) => w.url().endsWith('/js/figures/sweep-worker.js'));
+
+test('10c. figures view: the workers are warm before Compute and serve run after run; a Cancel replaces only the busy ones', { timeout: 120_000 }, async () => {
+  await withPage('?paused=1#figures', async ({ page, errors }) => {
+    // Warm once the screen is shown: one worker per core (2 to 8), each instantiated and past
+    // its throwaway column, before anyone presses Compute.
+    const screen = '#screen-figures';
+    await page.waitForSelector(`${screen}[data-pool="ready"]`, { timeout: WAIT });
+    const warm = sweepWorkers(page);
+    const size = Number(await page.getAttribute(screen, 'data-workers'));
+    assert.ok(size >= 2 && size <= 8, `data-workers = ${size}`);
+    assert.equal(warm.length, size, `${warm.length} sweep workers running for a pool of ${size}`);
+
+    // A run on the warm pool, and another: the same workers, none started for them.
+    for (const axialShift of [1, 1.5]) {
+      const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift });
+      assert.match(run.status, new RegExp(`^done: 100 cells in [\\d.]+ s \\(${Math.min(size, 10)} workers\\)$`));
+      assert.deepEqual(sweepWorkers(page), warm, 'the pool kept its workers');
+    }
+    assert.equal(await page.getAttribute(screen, 'data-pool'), 'ready');
+
+    // Cancel mid-run: the busy workers are replaced and warmed again at once; the pool serves
+    // the next Compute, whose cells are the CLI's.
+    await page.selectOption('#fig-resolution', '40');
+    await page.fill('#fig-axial-shift', '0.6');
+    await page.click('#fig-run');
+    await waitFor(async () => /^\d+ \/ 1600 cells/.test(await text(page, 'fig-status')), WAIT, { label: 'the 40 x 40 run under way', interval: 50 });
+    await page.click('#fig-cancel');
+    assert.match(await text(page, 'fig-status'), /^cancelled: \d+ \/ 1600 cells kept/);
+    await waitFor(async () => sweepWorkers(page).some((w) => !warm.includes(w)), WAIT, { label: 'replacement workers' });
+    await page.waitForSelector(`${screen}[data-pool="ready"]`, { timeout: WAIT });
+    await waitFor(() => sweepWorkers(page).length === size, WAIT, { label: `${size} sweep workers after the Cancel` });
+
+    const run = await runFigure(page, { kind: 'lateral-force', resolution: 10, axialShift: 0.4 });
+    assert.match(run.status, /^done: 100 cells in/);
+    const csv = await downloadOf(page, '#fig-csv');
+    const native = cliSweep(['--strategy', 'lateral-force', '--propulsion', '34:1350:10', '--intensity', '0:500:10', '--axial-shift', '0.4']);
+    assert.equal(csv.bytes.toString('utf8'), native, 'after a Cancel, the CSV is still the native sweep byte for byte');
+    assert.deepEqual(errors, [], 'console errors / page errors / failed requests');
+  });
+});
 
 const position = async (page) => (await text(page, 'out-position')).replace(/\u2212/g, '-').replace(/\s*cm$/, '').split(',').map(Number);
 const locked = (page) => page.$eval('#manual-controls', (f) => f.disabled);

@@ -7,7 +7,7 @@
 
 import init, { strategies as strategyTable, bodies as bodyTable, panelPlan } from '../../pkg/quadturn.js';
 import { makeGrid, parseKind, cellControls, cellText, controlsText, describe, toCsv, short, digitsFor, strategyWords, bodyWords } from './sweep-grid.js';
-import { SweepPool, POOL_SIZE } from './sweep-pool.js';
+import { SweepPool } from './sweep-pool.js';
 import { errorWords } from '../controls/labels.js';
 import { pageI18n } from '../i18n/i18n.js';
 import { Heatmap, curvatureRange, render, SHARED_SCALE, BAND_EDGES } from './heatmap.js';
@@ -42,15 +42,47 @@ function announceSweep(running) {
   document.dispatchEvent(new CustomEvent('quadturn-sweep', { detail: { running } }));
 }
 
-/** Columns arrive faster than frames: redraw at most once a frame. */
-let drawPending = false;
-function drawSoon() {
-  if (drawPending) return;
-  drawPending = true;
-  requestAnimationFrame(() => {
-    drawPending = false;
-    draw();
-  });
+/** Everything that shows the computed cells, brought up to date: the progress while running,
+ * the caption, the buttons, the cell read out and the heatmap. */
+function refresh() {
+  $('fig-progress').value = state.done;
+  if (state.running) status('fig.status.progress', { done: state.done, total: state.grid.n * state.grid.n, time: i18n.qty(seconds(), 1, 's') }, false);
+  showCaption();
+  buttons();
+  const shown = state.hover ?? state.cursor;
+  if (shown) showCell(shown);
+  draw();
+}
+
+/** While a sweep runs, the page's drawing (the map, and the frames the browser makes of it)
+ * takes time from the workers' cores: refreshed at most every REFRESH_MS, in a frame. */
+const REFRESH_MS = 200;
+let refreshPending = false;
+let refreshed = -Infinity;
+function refreshSoon() {
+  if (refreshPending) return;
+  refreshPending = true;
+  setTimeout(() => requestAnimationFrame(() => {
+    refreshPending = false;
+    refreshed = performance.now();
+    refresh();
+  }), Math.max(0, refreshed + REFRESH_MS - performance.now()));
+}
+
+/** The sweep workers, started and warmed when the Figures screen is first shown (or on the
+ * first Compute), and kept across runs; #screen-figures says how they are (data-pool: warming,
+ * ready or failed; data-workers). A pool whose worker failed is replaced by a new one. */
+function warmPool() {
+  if (!state.pool || state.pool.closed) state.pool = new SweepPool();
+  const pool = state.pool;
+  const screen = $('screen-figures');
+  screen.dataset.workers = String(pool.size);
+  screen.dataset.pool = 'warming';
+  pool.warm().then(
+    () => { if (state.pool === pool) screen.dataset.pool = 'ready'; },
+    () => { if (state.pool === pool) screen.dataset.pool = 'failed'; },
+  );
+  return pool;
 }
 
 /** The colour scale now: shared by every panel of the body (SHARED_SCALE turns per body length)
@@ -172,8 +204,8 @@ async function compute() {
   const run = ++state.run;
   Object.assign(state, { grid, results: new Array(grid.n), done: 0, t0: performance.now(), running: true, hover: null });
   if (state.cursor && (state.cursor.col >= grid.n || state.cursor.row >= grid.n)) state.cursor = null;
-  state.pool ??= new SweepPool(Math.min(POOL_SIZE, grid.n));
-  state.workers = state.pool.size;
+  const pool = warmPool();
+  state.workers = Math.min(pool.size, grid.n);
   const total = grid.n * grid.n;
   $('fig-progress').max = total;
   $('fig-progress').value = 0;
@@ -184,17 +216,11 @@ async function compute() {
   showCell(null);
   draw();
   try {
-    await state.pool.run(grid.request, grid.n, (col, results) => {
+    await pool.run(grid.request, grid.n, (col, results) => {
       if (run !== state.run) return;
       state.results[col] = results;
       state.done += results.length;
-      $('fig-progress').value = state.done;
-      status('fig.status.progress', { done: state.done, total, time: i18n.qty(seconds(), 1, 's') }, false);
-      showCaption();
-      buttons();
-      drawSoon();
-      const shown = state.hover ?? state.cursor;
-      if (shown?.col === col) showCell(shown);
+      refreshSoon();
     });
     if (run !== state.run) return;
     state.elapsed = seconds();
@@ -202,25 +228,25 @@ async function compute() {
   } catch (e) {
     if (run !== state.run) return; // stopped by Cancel or by a new run, which say so themselves
     state.elapsed = seconds();
-    state.pool = null; // a failed pool's workers are gone
+    warmPool(); // the workers that were computing are replaced (or, if one failed, the pool)
     const where = Number.isInteger(e.col) ? i18n.t('fig.status.column', { n: e.col + 1, propulsion: i18n.qty(grid.propulsion[e.col], 0, 'dyn') }) : '';
     status('fig.status.failed', { where, why: errorWords(i18n, e.message ?? e), done: state.done, total });
   } finally {
     if (run === state.run) {
       state.running = false;
       announceSweep(false);
-      buttons();
-      draw();
+      refresh();
     }
   }
 }
 
-/** End a running sweep: its workers are terminated, the columns already done are kept. */
+/** End a running sweep: the workers computing it are replaced by warm ones, the columns already
+ * done are kept. */
 function stop() {
   if (!state.running) return false;
   state.run++;
-  state.pool?.terminate();
-  state.pool = null;
+  state.pool?.cancel();
+  warmPool();
   state.running = false;
   announceSweep(false);
   state.elapsed = seconds();
@@ -496,6 +522,18 @@ showCell(null);
 showCaption();
 buttons();
 draw();
+// The workers are warmed when the screen is first shown, not before: a visit that never comes
+// here spends nothing on them.
+const shown = new MutationObserver(() => {
+  if ($('screen-figures').hidden) return;
+  shown.disconnect();
+  if (!state.pool) warmPool();
+});
+shown.observe($('screen-figures'), { attributes: true, attributeFilter: ['hidden'] });
+if (!$('screen-figures').hidden) {
+  shown.disconnect();
+  warmPool();
+}
 ready.then(
   () => status('fig.status.notRun'),
   (e) => status('fig.status.noModel', { why: String(e.message ?? e) }),

@@ -20,7 +20,15 @@ export class Loop {
     this.modelMs = [];
     this.drawMs = [];
     this.stopped = false;
+    this.scheduled = false;
     this.frame = this.frame.bind(this);
+    this.schedule();
+  }
+
+  /** The next frame, unless one is asked for already. */
+  schedule() {
+    if (this.scheduled || this.stopped) return;
+    this.scheduled = true;
     this.request = requestAnimationFrame(this.frame);
   }
 
@@ -44,11 +52,13 @@ export class Loop {
     this.setPlaying(!this.playing);
   }
 
-  /** Hold the loop (no model work, no drawing) while something else needs the cores, e.g. a
-   * figure's sweep in the workers; released, it goes on from where it was, with no catch-up. */
+  /** Hold the loop (no model work, no drawing, and no frames asked for, whose making costs the
+   * page too) while something else needs the cores, e.g. a figure's sweep in the workers;
+   * released, it goes on from where it was, with no catch-up. */
   hold(on) {
     this.held = on;
     this.acc = 0;
+    if (!on) this.schedule();
   }
 
   /** One frame of simulated time (1/60 s), or with `stride` one stride; only while paused. */
@@ -59,13 +69,14 @@ export class Loop {
   }
 
   frame(now) {
+    this.scheduled = false;
     if (this.stopped) return;
-    const real = this.last === null ? 0 : Math.min((now - this.last) / 1000, MAX_FRAME);
-    this.last = now;
     if (this.held) {
-      this.request = requestAnimationFrame(this.frame);
+      this.last = null; // hold(false) asks for frames again
       return;
     }
+    const real = this.last === null ? 0 : Math.min((now - this.last) / 1000, MAX_FRAME);
+    this.last = now;
     const t0 = performance.now();
     if (this.playing) {
       this.acc += real * this.speed;
@@ -80,7 +91,7 @@ export class Loop {
     const t2 = performance.now();
     record(this.modelMs, t1 - t0);
     record(this.drawMs, t2 - t1);
-    this.request = requestAnimationFrame(this.frame);
+    this.schedule();
   }
 
   /** Mean milliseconds per frame spent in the model and in drawing, over the last frames (a
