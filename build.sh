@@ -3,8 +3,9 @@
 #   ./build.sh          build the CLI (target/release/quadturn) and the web page (dist/)
 #   ./build.sh serve    build, then serve dist/ on 127.0.0.1 (PORT, default 8000)
 #   ./build.sh test     the whole test suite: native, Python, wasm (Node), and the page in headless Chromium
-#   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), sweeps, whole CLI
-#                       processes (30-s, 300-s and 100,000-s runs, figures with their CPU time)
+#   ./build.sh bench    the benchmarks: native and wasm standard run (and their ratio), a 40 x 40 panel in
+#                       the page against natively, sweeps, whole CLI processes (30-s, 300-s and
+#                       100,000-s runs, figures with their CPU time)
 #   ./build.sh wheel    the Python package's portable wheel (abi3, manylinux2014) into dist/wheels/
 #   ./build.sh mutants  the mutation check (scripts/mutants.sh [NAME...]; docs/TESTING.md): plants each
 #                       listed bug in a scratch copy and reports the ones the tests let live
@@ -199,6 +200,9 @@ case "${1:-build}" in
         cargo bench --bench speed
         build_web
         node benches/wasm_speed.mjs dist target/bench/native_standard_run.json
+        # The page's 40 x 40 panel in Chromium against the same grid natively (skipped without Chromium).
+        cargo build --release --bins
+        node scripts/panel_bench.mjs dist
         cargo bench --bench sweep
         cargo bench --bench cli
         ;;
