@@ -10,7 +10,8 @@
 // pool to be warm (#screen-figures data-pool="ready", at most 10 s), the wall time from Compute
 // to the last column's arrival on the main thread, the sum of the workers' own times for their
 // columns (the `ms` each reports), and the CPU time of all of Chromium's processes over the same
-// span (/proc). Skipped, saying why, without Chromium or playwright-core (tests/e2e, npm ci).
+// span (/proc), split into its workers' threads and the rest of the page. Skipped, saying why,
+// without Chromium or playwright-core (tests/e2e, npm ci).
 
 import { spawnSync, execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -79,28 +80,50 @@ function native(threads) {
 
 const TICK = Number(execFileSync('getconf', ['CLK_TCK'], { encoding: 'utf8' }).trim());
 
-/** CPU time (s) of the descendants of process `root` (Chromium's, under this one), from /proc. */
+/** CPU time (s) of a /proc stat line: utime + stime, the fields after the command's ')'. */
+function statCpu(stat) {
+  const f = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+  return { ppid: Number(f[1]), cpu: (Number(f[11]) + Number(f[12])) / TICK };
+}
+
+/** The CPU time (s) of the workers' threads (DedicatedWorker) of process `pid`. */
+function workerThreadsCpu(pid) {
+  let total = 0;
+  for (const tid of fs.readdirSync(`/proc/${pid}/task`)) {
+    const stat = fs.readFileSync(`/proc/${pid}/task/${tid}/stat`, 'utf8');
+    if (stat.includes('(DedicatedWorker')) total += statCpu(stat).cpu;
+  }
+  return total;
+}
+
+/** CPU time (s) of the descendants of process `root` (Chromium's, under this one), from /proc:
+ * {all, workers} (workers: their Web Workers' threads). */
 function treeCpu(root) {
   const procs = new Map();
   for (const name of fs.readdirSync('/proc')) {
     if (!/^\d+$/.test(name)) continue;
     try {
-      const stat = fs.readFileSync(`/proc/${name}/stat`, 'utf8');
-      // Fields after the command's closing parenthesis: state ppid ... utime(14) stime(15).
-      const f = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-      procs.set(Number(name), { ppid: Number(f[1]), cpu: (Number(f[11]) + Number(f[12])) / TICK });
+      procs.set(Number(name), statCpu(fs.readFileSync(`/proc/${name}/stat`, 'utf8')));
     } catch {
       // a process that ended while we looked
     }
   }
-  let total = 0;
+  let all = 0;
+  let workers = 0;
   const todo = [root];
   while (todo.length) {
     const pid = todo.pop();
-    if (pid !== root) total += procs.get(pid).cpu;
+    if (pid !== root) {
+      all += procs.get(pid).cpu;
+      try {
+        workers += workerThreadsCpu(pid);
+      } catch {
+        // ended while we looked
+      }
+    }
     for (const [child, p] of procs) if (p.ppid === pid) todo.push(child);
   }
-  return total;
+  return { all, workers };
 }
 
 // In the page before its scripts: the time of Compute (the form's submit) and of each column's
@@ -142,14 +165,16 @@ async function browserPanel(browser, base, pid) {
       const s = document.getElementById('fig-status').textContent;
       return /^(done|error|failed|cancelled)/.test(s) && s;
     }, null, { polling: 20, timeout: 120_000 }).then((h) => h.jsonValue());
-    const cpu = treeCpu(pid) - cpu0;
+    const cpu1 = treeCpu(pid);
+    const cpu = cpu1.all - cpu0.all;
+    const workerCpu = cpu1.workers - cpu0.workers;
     if (!/^done/.test(status)) throw new Error(`the panel did not finish: ${status}`);
     const log = await page.evaluate(() => window.__panelBench);
     if (log.columns.length !== PANEL.resolution) throw new Error(`${log.columns.length} columns seen, not ${PANEL.resolution}`);
     const wall = (Math.max(...log.columns.map((c) => c.at)) - log.submit) / 1000;
     const workerSum = log.columns.reduce((s, c) => s + c.ms, 0) / 1000;
     const reported = Number(/in ([\d.]+) s \((\d+) workers\)/.exec(status)?.[2]);
-    return { wall, workerSum, cpu, warm, workers: workers ?? reported };
+    return { wall, workerSum, cpu, workerCpu, warm, workers: workers ?? reported };
   } finally {
     await context.close();
   }
@@ -171,7 +196,8 @@ try {
     const b = await browserPanel(browser, base, pid);
     rows.push({ n, b });
     console.log(`  repeat ${i + 1}: native ${n.wall.toFixed(2)} s wall, ${n.cpu.toFixed(2)} s CPU; browser ${b.wall.toFixed(2)} s wall, `
-      + `workers ${b.workerSum.toFixed(2)} s, Chromium ${b.cpu.toFixed(2)} s CPU${b.warm ? '' : ' (the pool never said it was warm)'}`);
+      + `workers' columns ${b.workerSum.toFixed(2)} s, Chromium ${b.cpu.toFixed(2)} s CPU (its workers' threads ${b.workerCpu.toFixed(2)} s)`
+      + `${b.warm ? '' : ' (the pool never said it was warm)'}`);
   }
 } finally {
   await browser.close();
@@ -184,7 +210,8 @@ const threads = rows[0].b.workers;
 console.log(`40 x 40 panel (lateral force, axial shift 1 cm), ${threads} workers / threads, median of ${REPEATS}: `
   + `native ${m((r) => r.n.wall).toFixed(2)} s wall, ${m((r) => r.n.cpu).toFixed(2)} s CPU; `
   + `browser ${m((r) => r.b.wall).toFixed(2)} s wall from Compute to the last column, workers' columns ${m((r) => r.b.workerSum).toFixed(2)} s, `
-  + `Chromium ${m((r) => r.b.cpu).toFixed(2)} s CPU`);
+  + `Chromium ${m((r) => r.b.cpu).toFixed(2)} s CPU, of which the workers' threads ${m((r) => r.b.workerCpu).toFixed(2)} s and the rest of the page `
+  + `${m((r) => r.b.cpu - r.b.workerCpu).toFixed(2)} s`);
 // Ratios per repeat (native and browser side by side under the same load), then their median.
 console.log(`browser / native: wall ${m((r) => r.b.wall / r.n.wall).toFixed(2)}, workers' columns / native CPU ${m((r) => r.b.workerSum / r.n.cpu).toFixed(2)}, `
-  + `Chromium CPU / native CPU ${m((r) => r.b.cpu / r.n.cpu).toFixed(2)}`);
+  + `Chromium CPU / native CPU ${m((r) => r.b.cpu / r.n.cpu).toFixed(2)} (the workers' threads alone ${m((r) => r.b.workerCpu / r.n.cpu).toFixed(2)})`);
