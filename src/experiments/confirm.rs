@@ -334,12 +334,14 @@ mod tests {
     fn a_cell_beyond_two_sweep_steps_on_one_swept_axis_is_another_hill() {
         // Lateral force at 300-400 dyn (25-dyn steps) x 0-500 dyn (100-dyn steps), a = 0.8, 1:
         // cells within two steps on every axis share a hill; three steps on one axis do not.
-        let spec = SweepSpec { propulsion: linspace(300.0, 400.0, 5), intensity: linspace(0.0, 500.0, 6), ..single_grid(Strategy::LateralForce, (300.0, 400.0), 5, 6, &[0.8, 1.0], Params::default()) };
+        let spec = single_grid(Strategy::LateralForce, (300.0, 400.0), 5, 6, &[0.8, 1.0], Params::default());
         let steps = steps_of(&spec, true);
         assert_eq!((steps.propulsion, steps.intensity), (25.0, 100.0));
         assert!((steps.axial_shift.unwrap() - 0.2).abs() < 1e-12);
         let cells = sweep::run(&spec, None, &|_, _| {}).unwrap();
-        let at = |f0: f64, x: f64, a: f64| cells.iter().find(|c| c.cell.controls.propulsion == f0 && c.cell.intensity == x && c.cell.controls.axial_shift == a).unwrap();
+        let at = |f0: f64, x: f64, a: f64| {
+            cells.iter().find(|c| c.cell.controls.propulsion == f0 && c.cell.intensity == x && c.cell.controls.axial_shift == a).unwrap()
+        };
         let home = at(300.0, 100.0, 1.0);
         assert!(same_hill(home, at(350.0, 300.0, 0.8), steps));
         assert!(!same_hill(home, at(375.0, 100.0, 1.0), steps), "three propulsion steps away");
