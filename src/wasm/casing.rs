@@ -403,6 +403,6 @@ mod tests {
         }
         let p = write(&Params::default()).unwrap();
         assert_eq!(get(&p, &["body", "halfWidth"]).as_f64(), Some(1.0));
-        assert_eq!(get(&p, &["variant", "bendingFrame"]).as_f64(), Some(1.0));
+        assert_eq!(get(&p, &["variant", "bendingFrame"]).as_f64(), Some(crate::model::params::bending_frame::DEFAULT));
     }
 }
