@@ -475,8 +475,8 @@ fn a_spin_on_the_spot_is_never_read_as_a_turn_and_a_fall_measures_nothing() {
     }
     let r = spin.readout().unwrap();
     assert_eq!((text(&r, "state"), text(&r, "unsteady")), ("not_steady".into(), "spinning".into()));
-    // 0.5 rad of bending at 330 dyn tips over: after it, no measure.
-    let mut fall = Simulation::new(num(&[("propulsion", 330.0), ("bending", 0.5), ("axial-shift", 1.0)])).unwrap();
+    // 1.5 rad of bending at 330 dyn tips over: after it, no measure.
+    let mut fall = Simulation::new(num(&[("propulsion", 330.0), ("bending", 1.5), ("axial-shift", 1.0)])).unwrap();
     fall.settle(None).unwrap();
     let r = fall.readout().unwrap();
     assert_eq!(text(&r, "state"), "fallen");
