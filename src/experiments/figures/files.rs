@@ -9,7 +9,8 @@
 //!
 //! `digest` is the FNV-1a hash of every data file of the run (names and contents, in name
 //! order, without their identity lines): the same on every file of one run, and another for a
-//! run with other numbers.
+//! run with other numbers. The index (`README.md`) is not hashed: it records how long the run
+//! took, and two runs with the same numbers write the same CSVs byte for byte.
 
 use crate::experiments::sweep_file::digest;
 use crate::output::OutputDir;
@@ -49,18 +50,45 @@ impl RunFiles {
     fn identity(&self) -> String {
         let mut data = self.data.borrow().clone();
         data.sort();
-        let parts: Vec<String> = data.iter().flat_map(|(n, t)| [n.clone(), t.clone()]).collect();
-        format!("{MAGIC} version={} grid={} files={} digest={}", env!("CARGO_PKG_VERSION"), self.grid, data.len(), digest(parts.iter().map(String::as_str)))
+        let parts: Vec<&str> = data.iter().filter(|(n, _)| !is_index(n)).flat_map(|(n, t)| [n.as_str(), t.as_str()]).collect();
+        format!("{MAGIC} version={} grid={} files={} digest={}", env!("CARGO_PKG_VERSION"), self.grid, data.len(), digest(parts))
     }
 
     /// Write the data files with the identity line and put the directory in place.
     pub fn finish(self) -> Result<(), String> {
         let id = self.identity();
         for (name, text) in self.data.borrow().iter() {
-            let line = if name.ends_with(".md") { format!("<!-- {id} -->\n") } else { format!("# {id}\n") };
+            let line = if is_index(name) { format!("<!-- {id} -->\n") } else { format!("# {id}\n") };
             std::fs::write(self.dir.path().join(name), line + text).map_err(|e| format!("cannot write {name}: {e}"))?;
         }
         let target = self.dir.target().to_path_buf();
         self.dir.commit().map_err(|e| format!("cannot put the figures in place at {}: {e}", target.display()))
+    }
+}
+
+/// The run's index, which holds its timings beside the figures' captions.
+fn is_index(name: &str) -> bool {
+    name.ends_with(".md")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn identity_of(files: &[(&str, &str)]) -> String {
+        let dir = std::env::temp_dir().join(format!("quadturn-files-{}", std::process::id()));
+        let run = RunFiles::create(&dir, 4).unwrap();
+        for (name, text) in files {
+            run.add(name, text).unwrap();
+        }
+        run.identity()
+    }
+
+    #[test]
+    fn the_digest_is_of_the_data_and_not_of_the_run_time_in_the_index() {
+        let a = identity_of(&[("fig6.csv", "1,2\n"), ("README.md", "## Run\n\n12.3 s in all\n")]);
+        assert_eq!(a, identity_of(&[("fig6.csv", "1,2\n"), ("README.md", "## Run\n\n45.6 s in all\n")]));
+        assert_ne!(a, identity_of(&[("fig6.csv", "1,3\n"), ("README.md", "## Run\n\n12.3 s in all\n")]));
+        assert!(a.contains(" files=2 "), "{a}");
     }
 }
