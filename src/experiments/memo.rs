@@ -9,7 +9,7 @@
 //! Three tables, each bounded (a full table is emptied, which changes no result, only what is
 //! computed again):
 //! - warm-ups, by the parameters without their turning asymmetry, the turn's side and the
-//!   protocol (they depend on nothing else);
+//!   protocol's warm-up part (they depend on nothing else; `Protocol::warm_up_part`);
 //! - straight walks finished from them, by the same key: a column's intensity-0 cell, and the
 //!   baseline of every turn of that side;
 //! - every cell's outcome, by its full parameters and protocol.
@@ -173,7 +173,9 @@ fn without_asymmetry(p: &Params) -> Params {
 }
 
 fn warm_up(straight: &Params, protocol: &Protocol, turn_sign: f64) -> Result<WarmedUp, ParamError> {
-    memo().warm_ups.get_or(key(straight, protocol, turn_sign), || {
+    // Keyed by the part of the protocol it depends on: the long-settle check of a cell shares
+    // the cell's warm-up.
+    memo().warm_ups.get_or(key(straight, &protocol.warm_up_part(&straight.body), turn_sign), || {
         let warm = protocol::warm_up_from(straight, turn_sign, protocol, Footfalls::Measured)?;
         add(&memo().work.warm_ups, 1);
         add(&memo().work.steps, steps_between(Stats::default(), warm.stats()));
@@ -258,6 +260,13 @@ mod tests {
             }
             let doubled = proto.scaled_to(2.0 * proto.total()).unwrap();
             assert_eq!(measures(&outcome(&p, &doubled).unwrap()), measures(&protocol::run(&p, &doubled).unwrap()), "{c:?} doubled");
+            // The long-settle check starts from the cell's own warm-up, kept once.
+            let long = Protocol { settle: 10.0 * proto.settle, ..proto };
+            assert_eq!(measures(&outcome(&p, &long).unwrap()), measures(&protocol::run(&p, &long).unwrap()), "{c:?} long settle");
+            let (straight, sign) = (without_asymmetry(&p), c.turn_sign());
+            let warm_ups = memo().warm_ups.entries.lock().unwrap();
+            assert!(warm_ups.contains_key(&key(&straight, &proto.warm_up_part(&p.body), sign)), "{c:?}");
+            assert!(!warm_ups.contains_key(&key(&straight, &long, sign)) && !warm_ups.contains_key(&key(&straight, &proto, sign)), "{c:?}");
         }
     }
 

@@ -153,6 +153,30 @@ impl Protocol {
     pub fn measure_start(&self) -> f64 {
         self.warmup + self.ramp + self.settle
     }
+
+    /// What a warm-up for a body of this size depends on (`warm_up_from`): the warm-up phase
+    /// alone (ramp, settle and measure 0) when the rest is long enough not to cut its control
+    /// ticks short, nor to keep any of its footfalls as measured; else the whole protocol. Two
+    /// protocols with the same warm-up part have the same warm-up, bit for bit: a long-settle
+    /// confirmation starts from the warm-up of the cell it confirms.
+    pub fn warm_up_part(&self, body: &Body) -> Protocol {
+        let tick = control_period(body);
+        let on = |k: u64| self.gain(0.5 * (k as f64 * tick + (k + 1) as f64 * tick)) != 0.0;
+        // The first control tick with the asymmetry on, with no tick cut at the end: the
+        // warm-up stops there. The gain is 0 up to the warm-up's end and not after.
+        let mut k = (self.warmup / tick - 0.5).max(0.0).floor() as u64;
+        while k > 0 && on(k - 1) {
+            k -= 1;
+        }
+        while !on(k) {
+            k += 1;
+        }
+        if (k + 1) as f64 * tick <= self.total() && (k as f64 * tick) < self.measure_start() {
+            Protocol { warmup: self.warmup, ramp: 0.0, settle: 0.0, measure: 0.0 }
+        } else {
+            *self
+        }
+    }
 }
 
 /// The model's straight-walking stride period at these parameters (s), fitted to runs of this
@@ -613,5 +637,40 @@ pub fn outcome(mut sim: Simulation, params: &Params, protocol: &Protocol, baseli
         params: *params,
         stats: sim.stats(),
         footfalls: sim.take_events(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn warm_up_of(p: &Params, protocol: &Protocol) -> String {
+        format!("{:?}", warm_up_from(p, 1.0, protocol, Footfalls::Measured).unwrap())
+    }
+
+    #[test]
+    fn a_long_settle_has_the_warm_up_of_its_protocol_bit_for_bit() {
+        let p = Params {
+            controls: Controls { propulsion: 120.0, axial_shift: 1.0, ..Controls::default() },
+            ..Params::default()
+        };
+        let proto = Protocol::for_params(&p);
+        let long = Protocol::in_strides(&p, &Strides::default().with_settle_times(10.0));
+        assert_eq!(proto.warm_up_part(&p.body), long.warm_up_part(&p.body));
+        assert_eq!(proto.warm_up_part(&p.body), Protocol { warmup: proto.warmup, ramp: 0.0, settle: 0.0, measure: 0.0 });
+        assert_eq!(warm_up_of(&p, &proto), warm_up_of(&p, &long));
+    }
+
+    #[test]
+    fn a_protocol_that_ends_within_a_tick_of_its_warm_up_is_its_own_warm_up_part() {
+        let p = Params::default();
+        let tick = control_period(&p.body);
+        // The run ends inside the tick after the warm-up's last: that tick is cut short, its
+        // midpoint falls inside the warm-up, and the warm-up runs through it.
+        let short = Protocol { warmup: 10.45 * tick, ramp: 0.0, settle: 0.0, measure: 0.35 * tick };
+        let long = Protocol { measure: 20.0 * tick, ..short };
+        assert_eq!(short.warm_up_part(&p.body), short);
+        assert_eq!(long.warm_up_part(&p.body), Protocol { warmup: long.warmup, ramp: 0.0, settle: 0.0, measure: 0.0 });
+        assert_ne!(warm_up_of(&p, &short), warm_up_of(&p, &long), "the guard matters");
     }
 }
