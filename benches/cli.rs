@@ -2,7 +2,7 @@
 //! and output included): the standard turning controls (propulsion 330 dyn, lateral force 100
 //! dyn, axial shift 1 cm) for 30 s and 300 s, its peak memory at 100,000 s, and one
 //! `quadturn figures` (Figs. 5-11 and the antagonistic figure, 40 x 40 heatmaps, on every core)
-//! with its CPU time beside its wall time.
+//! with its CPU time beside its wall time, and whether it wrote docs/figures byte for byte.
 
 mod common;
 
@@ -33,8 +33,9 @@ fn main() {
     println!("quadturn run --duration 100000 --json: peak resident memory {:.0} MB, {:.1} s wall, {:.1} s CPU", long.max_rss as f64 / 1e6, long.wall, long.cpu);
     let dir = std::env::temp_dir().join(format!("quadturn-bench-figures-{}", std::process::id()));
     let figures = run_child(BIN, &["figures", "--out", dir.to_str().expect("a UTF-8 temporary path")]);
-    let _ = std::fs::remove_dir_all(&dir);
     assert!(figures.ok, "quadturn figures failed");
+    let same = same_as_committed(&dir);
+    let _ = std::fs::remove_dir_all(&dir);
     println!(
         "quadturn figures: {:.1} s wall, {:.1} s CPU on {} cores, peak resident memory {:.0} MB",
         figures.wall,
@@ -42,4 +43,20 @@ fn main() {
         std::thread::available_parallelism().map_or(1, |n| n.get()),
         figures.max_rss as f64 / 1e6
     );
+    println!("quadturn figures against docs/figures: {same}");
+}
+
+/// Whether a figures run wrote what docs/figures holds: every file byte for byte but the index,
+/// whose run line records the run's timings (speed work must leave the rest as it is).
+fn same_as_committed(dir: &std::path::Path) -> String {
+    let committed = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/figures");
+    let Ok(entries) = std::fs::read_dir(&committed) else { return format!("{} not found", committed.display()) };
+    let mut names: Vec<String> = entries.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n != "README.md").collect();
+    names.sort();
+    let differ: Vec<&String> = names.iter().filter(|n| std::fs::read(committed.join(n)).ok() != std::fs::read(dir.join(n)).ok()).collect();
+    if differ.is_empty() {
+        format!("all {} data files and figures byte for byte the same", names.len())
+    } else {
+        format!("{} of {} files differ: {}", differ.len(), names.len(), differ.iter().map(|n| n.as_str()).collect::<Vec<_>>().join(", "))
+    }
 }
