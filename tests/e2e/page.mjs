@@ -335,6 +335,8 @@ test('P5. Reset all restores every control of every screen (the goal\'s cruise, 
 
     await page.click('#reset-all');
     await sleep(300);
+    // Read at once: the model walks on in real time while the checks below run.
+    const since = await readNumber(page, 'out-time');
     const now = await controlsNow(page);
     const differ = now.filter(([id, v]) => fresh.find(([f]) => f === id)?.[1] !== v);
     assert.deepEqual(differ, [], 'every control as on a fresh page');
@@ -351,7 +353,7 @@ test('P5. Reset all restores every control of every screen (the goal\'s cruise, 
     assert.equal(await text(page, 'ghost-status'), 'none', 'no ghost');
     assert.equal(await page.getAttribute('#st-goal', 'aria-selected'), 'true', 'the Goal tab of the steering tools');
     assert.equal(await text(page, 'tour-count'), 'Step 1 of 6', 'the Tour\'s first step');
-    assert.ok((await readNumber(page, 'out-time')) < 1, 'the model from the start');
+    assert.ok(since < 1, `the model from the start (${since} s 0.3 s after Reset all)`);
     assert.equal(new URL(page.url()).search + new URL(page.url()).hash, '', 'the address without settings or screen');
     assert.equal(await mode(page), 'manual');
     const figuresForm = await page.$eval('#fig-form', (f) => [...f.elements].filter((e) => e.id).map((e) => [e.id, e.value, e.getAttribute('max')]));

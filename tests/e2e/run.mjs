@@ -654,7 +654,9 @@ test('10c. figures view: the workers are warm before Compute and serve run after
   });
 });
 
-const position = async (page) => (await text(page, 'out-position')).replace(/\u2212/g, '-').replace(/\s*cm$/, '').split(',').map(Number);
+/** "x, y cm" as the readout writes it (a minus sign for negatives). */
+const parsePosition = (shown) => shown.replace(/\u2212/g, '-').replace(/\s*cm$/, '').split(',').map(Number);
+const position = async (page) => parsePosition(await text(page, 'out-position'));
 const locked = (page) => page.$eval('#manual-controls', (f) => f.disabled);
 /** The five sliders' values and the turn direction, as shown. */
 const sliders = (page) => page.evaluate(() => ({
@@ -798,9 +800,20 @@ test('12b. with the goal tool, a click on the view places a point target there, 
     assert.equal(there, 0, 'no goal marker at the mirror point');
     const [x0, y0] = await position(page);
 
+    // The position the readout showed with the announcement: the page writes both in one update,
+    // and the model walks on (round and round, with the controls the pilot last chose), so a
+    // position read a poll later can be anywhere on that circle.
+    await page.evaluate(() => {
+      const said = document.getElementById('steer-announce');
+      new MutationObserver(() => {
+        if (/^Goal reached in/.test(said.textContent) && window.reachedAt === undefined) {
+          window.reachedAt = document.getElementById('out-position').textContent;
+        }
+      }).observe(said, { childList: true, characterData: true, subtree: true });
+    });
     await page.click('#play');
     await waitFor(async () => /^Goal reached in/.test(await text(page, 'steer-announce')), WAIT, { label: 'the point target to be reached', page });
-    const [x1, y1] = await position(page);
+    const [x1, y1] = parsePosition(await page.evaluate(() => window.reachedAt));
     const moved = Math.hypot(x1 - x0, y1 - y0);
     assert.ok(y1 - y0 > 1.5 && x1 - x0 > 4, `the model went ahead and to the left: (${x0}, ${y0}) -> (${x1}, ${y1})`);
     await page.click('#tool-done');
